@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(finerl VERSION 0.1.0 LANGUAGES CXX C)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FINERL_BUILD_TESTS "Build the test suite" ON)
+option(FINERL_BUILD_BENCH "Build the Google Benchmarks" ON)
+option(FINERL_WERROR "Treat warnings as errors" OFF)
+
+include(GNUInstallDirs)
+include(cmake/finerl_helpers.cmake)
+
+find_package(Torch REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+# Layers, bottom to top (arrows point down only; see docs/architecture.md).
+add_subdirectory(src/core)
+add_subdirectory(src/env)
+add_subdirectory(src/replay)
+add_subdirectory(src/explore)
+add_subdirectory(src/nn)
+add_subdirectory(src/algo)
+add_subdirectory(src/train)
+add_subdirectory(apps/finerl)
+
+if(FINERL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FINERL_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# ---- install + find_package(finerl) ----
+install(DIRECTORY include/finerl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT finerlTargets NAMESPACE finerl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finerl)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/finerlConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/finerlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finerl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/finerlConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/finerlConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/finerlConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finerl)

@@ -1,0 +1,7 @@
+# Google Benchmarks: one binary per area (bench_<area>.cpp). Not run by ctest; see docs/benchmarks.md.
+file(GLOB FINERL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${FINERL_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE finerl_train finerl_algo finerl_nn benchmark::benchmark)
+endforeach()

@@ -1,0 +1,71 @@
+#pragma once
+// The agent interface. Agents act in the normalised action box [-1, 1] (the env wrapper rescales), own their
+// replay data and networks, and serialise their whole mutable state (weights, optimiser moments, replay buffer,
+// exploration state, random streams) into an Archive so that a resumed run continues exactly.
+//
+// The Trainer drives an agent like this (see train/trainer.cpp):
+//   on_episode_start(); loop { act(obs, explore=true, a); env.step(a); observe(transition);
+//                             if (step >= learning_starts && step % update_every == 0) update(); }
+// Evaluation calls act(obs, explore=false, a) on a separate env; it must not touch exploration state or random
+// streams used for training.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "finerl/core/archive.hpp"
+
+namespace finerl {
+
+struct Transition {
+  std::span<const float> obs;       // s_t
+  std::span<const float> action;    // a_t as sent to the env (in [-1, 1] space, possibly unclipped)
+  double reward = 0.0;              // r_t
+  bool terminated = false;          // true terminal at t+1 (do not bootstrap)
+  bool truncated = false;           // episode cut after this step (time limit); bootstrap from next_obs
+  std::span<const float> next_obs;  // s_{t+1}; at an episode end this is the TRUE final observation
+};
+
+// Scalars reported by one update (losses, rho statistics ...). The trainer averages them between evaluations
+// and writes them to metrics.csv with the given names.
+struct UpdateStats {
+  std::vector<std::pair<std::string, double>> values;
+  void add(std::string name, double v) { values.emplace_back(std::move(name), v); }
+};
+
+// When the trainer calls update(): after `learning_starts` env steps, every `update_every` env steps,
+// `updates_per_call` times.
+struct UpdateSchedule {
+  int64_t learning_starts = 0;
+  int64_t update_every = 1;
+  int64_t updates_per_call = 1;
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  virtual std::string name() const = 0;  // registry name ("acerac", "sac" ...)
+  // The schedule this agent's config asks for (the trainer reads it; config keys train.* override).
+  virtual UpdateSchedule schedule() const = 0;
+
+  // explore=true: behaviour policy (noise, sustain ...); explore=false: deterministic A(s), no state change.
+  virtual void act(std::span<const float> obs, bool explore, std::span<float> action) = 0;
+  // Stores the last transition, together with whatever behaviour data act() computed for it.
+  virtual void observe(const Transition& t) = 0;
+  // Called before the first act() of every training episode: resets noise / sustain state.
+  virtual void on_episode_start() = 0;
+  // One update call (e.g. one gradient step; for PPO one full iteration over its rollout).
+  virtual UpdateStats update() = 0;
+
+  // Whole mutable state, for exact resume.
+  virtual void save(Archive& ar) const = 0;
+  virtual void load(const Archive& ar) = 0;
+  // Only what act(explore=false) needs (weights, observation normaliser): used for best/eval/render.
+  virtual void save_policy(Archive& ar) const = 0;
+  virtual void load_policy(const Archive& ar) = 0;
+  // Deployment export (TorchScript-loadable weights file); default: not supported.
+  virtual bool export_policy(const std::string& /*path*/) const { return false; }
+};
+
+}  // namespace finerl

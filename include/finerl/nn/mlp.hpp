@@ -1,0 +1,46 @@
+#pragma once
+// MLP builder on LibTorch: Linear layers with tanh/ReLU hidden activations (optionally LayerNorm before the
+// activation, as CDAU uses) and a linear head. Initialisation: "normc" (OpenAI baselines: every output unit's
+// incoming weight vector has unit L2 norm, times `gain`; biases zero), as the ACER-family authors use, or
+// LibTorch's default (Kaiming-uniform), as SB3/CleanRL use.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace finerl::nn {
+
+enum class Activation { Tanh, ReLU };
+enum class Init { Normc, TorchDefault };
+
+Activation parse_activation(const std::string& s);  // "tanh" | "relu"; ConfigError otherwise
+Init parse_init(const std::string& s);              // "normc" | "torch"; ConfigError otherwise
+
+struct MlpSpec {
+  int64_t in = 0;
+  std::vector<int64_t> hidden = {256, 256};
+  int64_t out = 1;
+  Activation activation = Activation::Tanh;
+  Init init = Init::Normc;
+  double head_gain = 1.0;   // normc gain of the last layer (e.g. 0.01 for a near-zero initial policy)
+  bool layer_norm = false;  // Linear -> LayerNorm -> activation
+};
+
+class MlpImpl : public torch::nn::Module {
+ public:
+  explicit MlpImpl(const MlpSpec& spec);
+  torch::Tensor forward(torch::Tensor x);
+  const MlpSpec& spec() const { return spec_; }
+
+ private:
+  MlpSpec spec_;
+  std::vector<torch::nn::Linear> layers_;
+  std::vector<torch::nn::LayerNorm> norms_;
+};
+TORCH_MODULE(Mlp);
+
+// W <- randn; W /= ||W_row||; W *= gain; b <- 0 (torch Linear stores weights [out, in]: normalise each row).
+void normc_init_(torch::nn::Linear& layer, double gain = 1.0);
+
+}  // namespace finerl::nn

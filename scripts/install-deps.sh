@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every Debian package finerl needs (apt only; idempotent). Run as root or with sudo available.
+set -euo pipefail
+PKGS=(
+  cmake g++ make pkg-config
+  libtorch-dev libopenblas0-pthread          # OpenBLAS: without it LibTorch falls back to reference BLAS (20x slower)
+  libmujoco-dev libqhull-dev libgl-dev       # qhull + GL: Debian's mujocoConfig.cmake needs them
+  libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev libgl1-mesa-dri ffmpeg      # headless rendering + H.264 video
+  python3 python3-numpy python3-matplotlib   # reports (Debian's /usr/bin/python3, no PyPI)
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PKGS[@]} packages present"
+  exit 0
+fi
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  SUDO="sudo"
+fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
