@@ -27,8 +27,9 @@ endfunction()
 
 # finerl_test(NAME <bin> SOURCES ... DEPS ...): one gtest binary = one ctest entry (LibTorch processes cost 0.5 s
 # to start, so torch tests are grouped into few binaries rather than one process per test case).
-function(finerl_test name)
-  cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+function(finerl_test)
+  cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  set(name ${A_NAME})
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
