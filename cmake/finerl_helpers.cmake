@@ -27,8 +27,14 @@ endfunction()
 
 # finerl_test(NAME <bin> SOURCES ... DEPS ...): one gtest binary = one ctest entry (LibTorch processes cost 0.5 s
 # to start, so torch tests are grouped into few binaries rather than one process per test case).
+# Also accepts the positional form finerl_test(<bin> SOURCES ...).
 function(finerl_test)
-  cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  set(args ${ARGN})
+  list(GET args 0 first)
+  if(NOT first STREQUAL "NAME")
+    list(PREPEND args NAME)
+  endif()
+  cmake_parse_arguments(A "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${args})
   set(name ${A_NAME})
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main)
