@@ -1,0 +1,9 @@
+# Grid / report / smoothness tests. Torch-free: the sources under test are compiled in directly, so this binary
+# neither links LibTorch nor waits for the rest of the train layer. CLI-level tests run the built `finerl`.
+file(GLOB FINERL_GRID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB FINERL_GRID_UNDER_TEST CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/train/smoothness*.cpp
+     ${PROJECT_SOURCE_DIR}/src/train/grid*.cpp ${PROJECT_SOURCE_DIR}/src/train/report*.cpp
+     ${PROJECT_SOURCE_DIR}/src/train/plan*.cpp)
+finerl_test(test_grid SOURCES ${FINERL_GRID_TEST_SOURCES} ${FINERL_GRID_UNDER_TEST}
+  DEPS finerl_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+target_include_directories(test_grid PRIVATE ${PROJECT_SOURCE_DIR}/include)
