@@ -80,8 +80,8 @@ class ReplayBuffer {
   int64_t capacity() const;
   const ReplaySpec& spec() const;
   bool can_sample() const;  // at least one step with a known next obs
-  void sample_transitions(int batch, Rng& rng,
-                          TransitionBatch& out) const;  // uniform over steps with known next obs
+  // Uniform over the stored steps whose next obs is known.
+  void sample_transitions(int batch, Rng& rng, TransitionBatch& out) const;
   void sample_windows(const WindowRequest& req, Rng& rng, WindowBatch& out) const;
   size_t bytes_per_step() const;
   size_t memory_bytes() const;
@@ -90,26 +90,29 @@ class ReplayBuffer {
 
  private:
   // Mutable state, serialised whole by save/load. Logical step index i (0, 1, 2, ... since construction)
-  // lives in ring slot i % capacity; steps [total - size, total) are stored.
+  // lives in ring slot i % capacity; the steps [total - size, total) are stored.
   struct State {
-    int64_t total = 0;  // number of steps ever pushed (= next logical index)
+    int64_t total = 0;  // number of steps ever pushed (= the next logical index)
     int64_t size = 0;
-    std::vector<float> obs, action, reward, behaviour;  // [cap, obs] [cap, act] [cap] [cap, beh]
-    std::vector<uint8_t> terminated, episode_end, flagged;
-    std::vector<int64_t> final_slot;   // [cap] slot in final_obs for episode-end steps, -1 otherwise
-    std::vector<float> final_obs;      // [final_cap, obs]
-    std::vector<int64_t> final_owner;  // [final_cap] logical step index owning the slot, -1 = free
-    int64_t final_cursor = 0;          // next final-obs slot to try
-    int64_t flagged_count = 0;         // flagged stored steps with a known next obs (see sampleable())
+    std::vector<float> obs, action, reward, behaviour;      // [cap, obs] [cap, act] [cap] [cap, beh]
+    std::vector<uint8_t> terminated, episode_end, flagged;  // [cap] each
+    std::vector<int32_t> final_slot;   // [cap] final-obs slot of an episode-end step, -1 otherwise
+    std::vector<float> final_obs;      // [final_cap, obs] true s_{t+1} of episode-end steps
+    std::vector<int64_t> final_owner;  // [final_cap] logical index of the owning step, -1 = never used
+    int64_t final_cursor = 0;          // slots are handed out in FIFO order; this one is the oldest
+    std::vector<int32_t> flag_fifo;    // [cap] ring slots of the stored flagged steps, oldest first
+    int64_t flag_head = 0, flag_count = 0;
   };
 
   int64_t slot(int64_t logical) const { return logical % spec_.capacity; }
   int64_t oldest() const { return st_.total - st_.size; }
-  int64_t newest_sampleable_end() const;  // one past the last logical index with a known next obs
-  bool step_flagged_sampleable(int64_t logical) const;
-  int64_t draw_start(bool flagged, Rng& rng) const;
+  int64_t sampleable_end() const;  // one past the newest logical index whose next obs is known
+  int64_t logical_of_slot(int64_t s) const;
+  int64_t draw_start(bool flagged_only, Rng& rng) const;
   const float* next_obs_ptr(int64_t logical) const;
+  int32_t take_final_slot(int64_t owner);
   void grow_final_ring();
+  void rebuild_flag_fifo();
 
   ReplaySpec spec_;
   State st_;
