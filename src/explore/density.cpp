@@ -11,7 +11,8 @@ namespace {
 constexpr double kLog2Pi = 1.8378770664093453;  // ln(2 pi)
 }
 
-double gaussian_log_density(std::span<const double> x, std::span<const double> mean, std::span<const double> std) {
+double gaussian_log_density(std::span<const double> x, std::span<const double> mean,
+                            std::span<const double> std) {
   double q = 0.0, logdet = 0.0;
   for (size_t i = 0; i < x.size(); ++i) {
     const double z = (x[i] - mean[i]) / std[i];
@@ -24,7 +25,8 @@ double gaussian_log_density(std::span<const double> x, std::span<const double> m
 double ar1_sequence_log_density(std::span<const double> xi, int L, double alpha, std::span<const double> std,
                                 std::span<const double> prev) {
   const size_t dim = std.size();
-  if (xi.size() != static_cast<size_t>(L) * dim) throw std::invalid_argument("ar1_sequence_log_density: xi size");
+  if (xi.size() != static_cast<size_t>(L) * dim)
+    throw std::invalid_argument("ar1_sequence_log_density: xi size");
   const double c = std::sqrt(1.0 - alpha * alpha);
   double q = 0.0, logdet = 0.0;
   for (int k = 0; k < L; ++k) {
@@ -46,11 +48,12 @@ double ar1_sequence_log_density(std::span<const double> xi, int L, double alpha,
   return -0.5 * q - logdet - 0.5 * static_cast<double>(xi.size()) * kLog2Pi;
 }
 
-double ar1_sequence_log_density_dense(std::span<const double> xi, int L, double alpha, std::span<const double> std,
-                                      std::span<const double> prev) {
+double ar1_sequence_log_density_dense(std::span<const double> xi, int L, double alpha,
+                                      std::span<const double> std, std::span<const double> prev) {
   const int dim = static_cast<int>(std.size());
   const int N = L * dim;
-  if (xi.size() != static_cast<size_t>(N)) throw std::invalid_argument("ar1_sequence_log_density_dense: xi size");
+  if (xi.size() != static_cast<size_t>(N))
+    throw std::invalid_argument("ar1_sequence_log_density_dense: xi size");
   const bool cond = !prev.empty();
   // Lambda_0[l,k] = alpha^|l-k|;  Lambda_1[l,k] = alpha^|l-k| - alpha^(l+k+2)  (TNNLS appendix).
   Eigen::MatrixXd lambda(L, L);

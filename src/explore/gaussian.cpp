@@ -7,7 +7,8 @@
 namespace finerl {
 
 void check_stddev(const std::vector<double>& std, const std::string& what) {
-  if (std.empty()) throw ConfigError(what + ": the std vector is empty; give one positive value per action dim");
+  if (std.empty())
+    throw ConfigError(what + ": the std vector is empty; give one positive value per action dim");
   for (size_t i = 0; i < std.size(); ++i)
     if (!(std[i] > 0.0) || !std::isfinite(std[i]))
       throw ConfigError(what + "[" + std::to_string(i) + "] = " + std::to_string(std[i]) +

@@ -18,7 +18,8 @@ SustainProcess::SustainProcess(SustainSchedule schedule, int l_max) : schedule_(
     throw ConfigError("sustain E_0 = " + std::to_string(schedule_.e0) + " is out of range: must be >= 1");
   if (!(schedule_.t_e > 0.0))
     throw ConfigError("sustain T_E = " + std::to_string(schedule_.t_e) + " is out of range: must be > 0");
-  if (l_max_ < 1) throw ConfigError("sustain L_max = " + std::to_string(l_max_) + " is out of range: must be >= 1");
+  if (l_max_ < 1)
+    throw ConfigError("sustain L_max = " + std::to_string(l_max_) + " is out of range: must be >= 1");
 }
 
 void SustainProcess::reset() {

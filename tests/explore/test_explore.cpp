@@ -16,7 +16,8 @@ using namespace finerl;
 
 namespace {
 
-// ---- densities --------------------------------------------------------------------------------------------------
+// ---- densities
+// --------------------------------------------------------------------------------------------------
 
 TEST(Ar1Density, FactorisedEqualsDenseReference) {
   Rng rng(7);
@@ -29,7 +30,8 @@ TEST(Ar1Density, FactorisedEqualsDenseReference) {
         if (cond) prev = {rng.normal(), rng.normal()};
         const double fast = ar1_sequence_log_density(xi, L, alpha, std, prev);
         const double dense = ar1_sequence_log_density_dense(xi, L, alpha, std, prev);
-        EXPECT_NEAR(fast, dense, 1e-5 * std::abs(dense)) << "alpha " << alpha << " L " << L << " cond " << cond;
+        EXPECT_NEAR(fast, dense, 1e-5 * std::abs(dense))
+            << "alpha " << alpha << " L " << L << " cond " << cond;
       }
     }
   }
@@ -43,24 +45,27 @@ TEST(Ar1Density, HandComputedSmallCase) {
   EXPECT_NEAR(ar1_sequence_log_density(xi, 2, 0.5, s, {}), expect, 1e-12);
   // alpha = 0 reduces to white noise.
   const std::vector<double> x2 = {0.3, -0.2}, m = {0.0, 0.0}, s2 = {0.5, 0.5};
-  EXPECT_NEAR(ar1_sequence_log_density(x2, 2, 0.0, std::vector<double>{0.5}, std::vector<double>{3.0}),
-              gaussian_log_density(std::vector<double>{0.3}, std::vector<double>{0.0}, std::vector<double>{0.5}) +
-                  gaussian_log_density(std::vector<double>{-0.2}, std::vector<double>{0.0}, std::vector<double>{0.5}),
+  EXPECT_NEAR(
+      ar1_sequence_log_density(x2, 2, 0.0, std::vector<double>{0.5}, std::vector<double>{3.0}),
+      gaussian_log_density(std::vector<double>{0.3}, std::vector<double>{0.0}, std::vector<double>{0.5}) +
+          gaussian_log_density(std::vector<double>{-0.2}, std::vector<double>{0.0}, std::vector<double>{0.5}),
+      1e-12);
+  EXPECT_NEAR(gaussian_log_density(x2, m, s2), -0.5 * (0.36 + 0.16) - 2 * std::log(0.5) - std::log(2 * M_PI),
               1e-12);
-  EXPECT_NEAR(gaussian_log_density(x2, m, s2),
-              -0.5 * (0.36 + 0.16) - 2 * std::log(0.5) - std::log(2 * M_PI), 1e-12);
 }
 
 TEST(Ar1Density, ConditionalDiffersFromUnconditional) {
   const std::vector<double> xi = {0.5, 0.4, 0.3}, s = {1.0}, prev = {0.6};
-  EXPECT_GT(std::abs(ar1_sequence_log_density(xi, 3, 0.8, s, prev) - ar1_sequence_log_density(xi, 3, 0.8, s, {})),
-            0.1);
+  EXPECT_GT(
+      std::abs(ar1_sequence_log_density(xi, 3, 0.8, s, prev) - ar1_sequence_log_density(xi, 3, 0.8, s, {})),
+      0.1);
 }
 
-// ---- AR(1) process: Monte-Carlo moments ---------------------------------------------------------------------------
-// M independent chains; each statistic uses one value (or one pair) per chain, so the M terms are i.i.d. and the
-// standard error of their mean is sqrt(Var(term) / M). Tolerance = 5 standard errors (two-sided false-failure
-// probability ~ 6e-7 per check; the seed is fixed anyway, so the check is deterministic). Per-term variances:
+// ---- AR(1) process: Monte-Carlo moments
+// --------------------------------------------------------------------------- M independent chains; each
+// statistic uses one value (or one pair) per chain, so the M terms are i.i.d. and the standard error of their
+// mean is sqrt(Var(term) / M). Tolerance = 5 standard errors (two-sided false-failure probability ~ 6e-7 per
+// check; the seed is fixed anyway, so the check is deterministic). Per-term variances:
 //  * x^2 with x ~ N(0, s^2): Var = 2 s^4;
 //  * x y / s^2 for a standard bivariate normal pair with correlation r: Var = 1 + r^2;
 //  * ||xi_t - xi_{t-1}||^2 = sum_i v_i z_i^2 with v_i = 2 (1 - alpha) s_i^2: Var = sum_i 2 v_i^2.
@@ -90,7 +95,9 @@ TEST(Ar1Process, StationaryVarianceAutocorrelationAndIncrements) {
   const int M = 40000, T = 8, dim = 2;
   for (double alpha : {0.0, 0.5, 0.9}) {
     const Chains c = run_chains(alpha, std, M, T, 11);
-    const auto at = [&](const std::vector<double>& ch, int t, int i) { return ch[static_cast<size_t>(t * dim + i)]; };
+    const auto at = [&](const std::vector<double>& ch, int t, int i) {
+      return ch[static_cast<size_t>(t * dim + i)];
+    };
     for (int i = 0; i < dim; ++i) {
       const double s2 = std[static_cast<size_t>(i)] * std[static_cast<size_t>(i)];
       // Stationary variance at the first step (xi_1 = eps_1) and at a later step.
@@ -194,7 +201,8 @@ TEST(WhiteGaussian, MomentsAndIndependence) {
   EXPECT_NEAR(lag / M, 0.0, 5 * std::sqrt(1.0 / M));
 }
 
-// ---- sustain ----------------------------------------------------------------------------------------------------
+// ---- sustain
+// ----------------------------------------------------------------------------------------------------
 
 TEST(SustainSchedule, Eq11Values) {
   const SustainSchedule s{4.0, 100.0};
@@ -216,7 +224,9 @@ TEST(SustainProcess, NeverSustainedAtEpisodeStartAndCappedAtLmax) {
     p.reset();
     for (int t = 0; t < 30; ++t) {
       const auto d = p.step(0, rng);
-      if (t == 0) EXPECT_EQ(d.kind, SustainKind::Forced);
+      if (t == 0) {
+        EXPECT_EQ(d.kind, SustainKind::Forced);
+      }
       max_run = std::max(max_run, p.run_length());
       EXPECT_LE(p.run_length(), 3);
     }

@@ -1,6 +1,7 @@
 #pragma once
-// Presets: named, versioned hyperparameter sets for the configurations of the papers' tables. Each preset is a
-// YAML file presets/<algo>/<name>.yaml embedded into the library at build time (no file needed at run time):
+// Presets: named, versioned hyperparameter sets for the configurations of the papers' tables. Each preset is
+// a YAML file presets/<algo>/<name>.yaml embedded into the library at build time (no file needed at run
+// time):
 //
 //   name: tnnls                       # preset name is "<algo>/<name>", e.g. "acerac/tnnls"
 //   algo: acerac
@@ -8,11 +9,13 @@
 //   set:                              # config keys with their BASE (d = 1) values
 //     acerac.alpha: 0.5
 //     acerac.n: 2
-//   by_env:                           # optional per-env overrides; "all" applies for every d, "d3" only at d = 3
+//   by_env:                           # optional per-env overrides; "all" applies for every d, "d3" only at d
+//   = 3
 //     Hopper: { all: { acerac.std: 0.3 }, d3: { acerac.b: 3 } }
 //
-// Values are base values: agents scale them with the time divisor themselves (design.md §4, core/time_scaling.hpp),
-// so presets are typed per d only where the papers' tables genuinely differ per d (ACER step sizes).
+// Values are base values: agents scale them with the time divisor themselves (design.md §4,
+// core/time_scaling.hpp), so presets are typed per d only where the papers' tables genuinely differ per d
+// (ACER step sizes).
 #include <string>
 #include <vector>
 
@@ -29,8 +32,8 @@ struct PresetInfo {
 std::vector<PresetInfo> list_presets();  // sorted by name
 
 // The config of preset `name` for `env` (canonical name or "-v4" alias) at time divisor `time_divisor`:
-// `set`, then by_env[env].all, then by_env[env].d<time_divisor> (later entries win). UsageError for an unknown
-// preset (listing the known ones); ConfigError for time_divisor < 1.
+// `set`, then by_env[env].all, then by_env[env].d<time_divisor> (later entries win). UsageError for an
+// unknown preset (listing the known ones); ConfigError for time_divisor < 1.
 Config preset_config(const std::string& name, const std::string& env, int time_divisor);
 
 // The raw YAML text of a preset (for `finerl list presets --verbose` and docs); UsageError if unknown.

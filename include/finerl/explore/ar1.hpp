@@ -1,8 +1,8 @@
 #pragma once
 // Autoregressive AR(1) action noise (TNNLS eq. 4, thesis eq. 3.3):
 //   xi_1 = eps_1,   xi_t = alpha xi_{t-1} + sqrt(1 - alpha^2) eps_t,   eps_t ~ N(0, C),  C = diag(std^2).
-// The process is stationary N(0, C) with E xi_t xi_{t+k}^T = alpha^|k| C. It restarts (xi = eps) at every episode
-// start; all mutable state lives in Ar1Process::State (saved/loaded whole).
+// The process is stationary N(0, C) with E xi_t xi_{t+k}^T = alpha^|k| C. It restarts (xi = eps) at every
+// episode start; all mutable state lives in Ar1Process::State (saved/loaded whole).
 #include <span>
 #include <string>
 #include <vector>
@@ -13,8 +13,8 @@
 namespace finerl {
 
 struct Ar1Spec {
-  double alpha = 0.5;        // autocorrelation per step, in [0, 1)
-  std::vector<double> std;   // per-dimension stationary std (sqrt of diag C)
+  double alpha = 0.5;       // autocorrelation per step, in [0, 1)
+  std::vector<double> std;  // per-dimension stationary std (sqrt of diag C)
 };
 
 class Ar1Process {

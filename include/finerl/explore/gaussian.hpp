@@ -1,6 +1,7 @@
 #pragma once
-// White Gaussian exploration noise: xi_t ~ N(0, diag(std^2)), independent across steps. It has no memory, so its
-// state struct is empty; it still offers reset/save/load so that every exploration process is used the same way.
+// White Gaussian exploration noise: xi_t ~ N(0, diag(std^2)), independent across steps. It has no memory, so
+// its state struct is empty; it still offers reset/save/load so that every exploration process is used the
+// same way.
 #include <span>
 #include <string>
 #include <vector>

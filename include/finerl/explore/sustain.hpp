@@ -13,9 +13,9 @@
 namespace finerl {
 
 struct SustainSchedule {
-  double e0 = 4.0;        // E_0 >= 1: expected action duration at t = 0 (1 = no sustain)
-  double t_e = 1e5;       // T_E > 0: env steps over which E_t decreases linearly to 1
-  double expected_duration(int64_t t) const;                       // E_t (eq. 11)
+  double e0 = 4.0;                            // E_0 >= 1: expected action duration at t = 0 (1 = no sustain)
+  double t_e = 1e5;                           // T_E > 0: env steps over which E_t decreases linearly to 1
+  double expected_duration(int64_t t) const;  // E_t (eq. 11)
   double decision_prob(int64_t t) const { return 1.0 / expected_duration(t); }  // p_t (eq. 1)
 };
 
@@ -34,8 +34,9 @@ class SustainProcess {
   const SustainSchedule& schedule() const { return schedule_; }
   int l_max() const { return l_max_; }
   void reset();  // episode start: the next step must choose a new action
-  // Decides step t (global env step counter): Forced at an episode start or when the current action has lasted
-  // L_max steps, else Sustained with probability 1 - p_t, else Chosen. Draws one uniform only when not forced.
+  // Decides step t (global env step counter): Forced at an episode start or when the current action has
+  // lasted L_max steps, else Sustained with probability 1 - p_t, else Chosen. Draws one uniform only when not
+  // forced.
   SustainDecision step(int64_t t, Rng& rng);
   int run_length() const { return state_.run_length; }
   void save(Archive& ar, const std::string& prefix) const;
@@ -43,7 +44,7 @@ class SustainProcess {
 
  private:
   struct State {
-    int run_length = 0;          // steps the current action has lasted (0 at an episode start)
+    int run_length = 0;  // steps the current action has lasted (0 at an episode start)
     bool episode_start = true;
   };
   SustainSchedule schedule_;
