@@ -8,18 +8,21 @@
 namespace finerl::cli {
 namespace {
 const CommandRegistrar reg{{"list", "List registered envs, algorithms or presets", 90, [](CLI::App& sub) {
-  auto what = std::make_shared<std::string>();
-  sub.add_option("what", *what, "envs | algos | presets")->required()->check(CLI::IsMember({"envs", "algos", "presets"}));
-  return std::function<int()>([what] {
-    if (*what == "envs") {
-      for (const auto& n : list_envs()) std::printf("%s\n", n.c_str());
-    } else if (*what == "algos") {
-      for (const auto& a : list_agents()) std::printf("%-12s %s\n", a.name.c_str(), a.description.c_str());
-    } else {
-      std::printf("(no presets yet)\n");
-    }
-    return 0;
-  });
-}}};
+                              auto what = std::make_shared<std::string>();
+                              sub.add_option("what", *what, "envs | algos | presets")
+                                  ->required()
+                                  ->check(CLI::IsMember({"envs", "algos", "presets"}));
+                              return std::function<int()>([what] {
+                                if (*what == "envs") {
+                                  for (const auto& n : list_envs()) std::printf("%s\n", n.c_str());
+                                } else if (*what == "algos") {
+                                  for (const auto& a : list_agents())
+                                    std::printf("%-12s %s\n", a.name.c_str(), a.description.c_str());
+                                } else {
+                                  std::printf("(no presets yet)\n");
+                                }
+                                return 0;
+                              });
+                            }}};
 }  // namespace
 }  // namespace finerl::cli

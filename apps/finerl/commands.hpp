@@ -13,7 +13,8 @@ struct Command {
   std::string name;
   std::string help;
   int order = 100;  // position in `finerl --help`
-  // Adds options to `sub` and returns the action to run if this subcommand was chosen (returns the exit code).
+  // Adds options to `sub` and returns the action to run if this subcommand was chosen (returns the exit
+  // code).
   std::function<std::function<int()>(CLI::App& sub)> setup;
 };
 

@@ -50,9 +50,12 @@ void RandomAgent::load(const Archive& ar) {
   state_.reward_sum = ar.get<double>("agent/reward_sum");
 }
 
-void RandomAgent::save_policy(Archive& ar) const { ar.put<uint64_t>("policy/act_dim", act_dim_); }
+void RandomAgent::save_policy(Archive& ar) const {
+  ar.put<uint64_t>("policy/act_dim", act_dim_);
+}
 void RandomAgent::load_policy(const Archive& ar) {
-  if (ar.get<uint64_t>("policy/act_dim") != act_dim_) throw CheckpointError("random policy: action size mismatch");
+  if (ar.get<uint64_t>("policy/act_dim") != act_dim_)
+    throw CheckpointError("random policy: action size mismatch");
 }
 
 std::vector<AgentFactoryEntry> reference_agents() {

@@ -20,8 +20,12 @@ uint64_t fnv1a(std::string_view data) {
   }
   return h;
 }
-void append_u64(std::string& out, uint64_t v) { out.append(reinterpret_cast<const char*>(&v), 8); }
-void append_u32(std::string& out, uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
+void append_u64(std::string& out, uint64_t v) {
+  out.append(reinterpret_cast<const char*>(&v), 8);
+}
+void append_u32(std::string& out, uint32_t v) {
+  out.append(reinterpret_cast<const char*>(&v), 4);
+}
 
 struct Reader {
   std::string_view data;
@@ -55,7 +59,8 @@ struct Reader {
 
 const std::string& Archive::get_bytes(const std::string& key) const {
   auto it = blobs_.find(key);
-  if (it == blobs_.end()) throw CheckpointError("archive has no entry '" + key + "' (incompatible or incomplete checkpoint)");
+  if (it == blobs_.end())
+    throw CheckpointError("archive has no entry '" + key + "' (incompatible or incomplete checkpoint)");
   return it->second;
 }
 
@@ -99,14 +104,14 @@ Archive Archive::deserialize(std::string_view data, const std::string& what) {
   Reader r{data, 8, what};
   const uint32_t version = r.u32();
   if (version != kFormatVersion)
-    throw CheckpointError(what + ": format version " + std::to_string(version) + ", this build reads version " +
-                          std::to_string(kFormatVersion));
+    throw CheckpointError(what + ": format version " + std::to_string(version) +
+                          ", this build reads version " + std::to_string(kFormatVersion));
   const uint64_t count = r.u64();
   const uint64_t len = r.u64();
   const uint64_t sum = r.u64();
   if (data.size() - r.pos != len)
-    throw CheckpointError(what + ": truncated or padded (" + std::to_string(data.size() - r.pos) + " payload bytes, header says " +
-                          std::to_string(len) + ")");
+    throw CheckpointError(what + ": truncated or padded (" + std::to_string(data.size() - r.pos) +
+                          " payload bytes, header says " + std::to_string(len) + ")");
   if (fnv1a(data.substr(r.pos)) != sum) throw CheckpointError(what + ": checksum mismatch (corrupt file)");
   Archive a;
   for (uint64_t i = 0; i < count; ++i) {
@@ -131,12 +136,15 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     }
     off += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw IoError("cannot flush '" + tmp + "': " + std::strerror(errno));
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw IoError("cannot flush '" + tmp + "': " + std::strerror(errno));
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
 }
 
-void Archive::write_file(const std::string& path) const { write_file_atomic(path, serialize()); }
+void Archive::write_file(const std::string& path) const {
+  write_file_atomic(path, serialize());
+}
 
 Archive Archive::read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

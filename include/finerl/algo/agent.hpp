@@ -1,13 +1,13 @@
 #pragma once
 // The agent interface. Agents act in the normalised action box [-1, 1] (the env wrapper rescales), own their
-// replay data and networks, and serialise their whole mutable state (weights, optimiser moments, replay buffer,
-// exploration state, random streams) into an Archive so that a resumed run continues exactly.
+// replay data and networks, and serialise their whole mutable state (weights, optimiser moments, replay
+// buffer, exploration state, random streams) into an Archive so that a resumed run continues exactly.
 //
 // The Trainer drives an agent like this (see train/trainer.cpp):
 //   on_episode_start(); loop { act(obs, explore=true, a); env.step(a); observe(transition);
 //                             if (step >= learning_starts && step % update_every == 0) update(); }
-// Evaluation calls act(obs, explore=false, a) on a separate env; it must not touch exploration state or random
-// streams used for training.
+// Evaluation calls act(obs, explore=false, a) on a separate env; it must not touch exploration state or
+// random streams used for training.
 #include <cstdint>
 #include <span>
 #include <string>

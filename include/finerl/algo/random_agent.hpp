@@ -1,6 +1,7 @@
 #pragma once
 // Uniform-random reference agent: actions ~ U[-1, 1]^dim, no learning. Wires the whole machinery (trainer,
-// logging, checkpoints, CLI) end to end without LibTorch; its "update" counts calls so schedules are testable.
+// logging, checkpoints, CLI) end to end without LibTorch; its "update" counts calls so schedules are
+// testable.
 #include <memory>
 
 #include "finerl/algo/agent.hpp"

@@ -1,5 +1,6 @@
 #pragma once
-// Agent registry: make_agent("acerac", spec, config, seed). Unknown names throw UsageError listing the known ones.
+// Agent registry: make_agent("acerac", spec, config, seed). Unknown names throw UsageError listing the known
+// ones.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -12,9 +13,9 @@
 
 namespace finerl {
 
-// What every agent factory receives. `config` holds keys "<algo>.<name>" (base d=1 values; agents scale them with
-// spec.time_divisor as design.md §4 says, via core/time_scaling.hpp). `seed` is the run seed: derive streams from it
-// with Rng::derive(seed, "<algo>/<purpose>") and seed torch's generator the same way.
+// What every agent factory receives. `config` holds keys "<algo>.<name>" (base d=1 values; agents scale them
+// with spec.time_divisor as design.md §4 says, via core/time_scaling.hpp). `seed` is the run seed: derive
+// streams from it with Rng::derive(seed, "<algo>/<purpose>") and seed torch's generator the same way.
 struct AgentContext {
   const EnvSpec& spec;
   const Config& config;
@@ -31,8 +32,8 @@ std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& c
 std::vector<AgentFactoryEntry> list_agents();
 
 // Entries each agent family contributes (src/algo/*_registry.cpp).
-std::vector<AgentFactoryEntry> reference_agents();     // random
-std::vector<AgentFactoryEntry> acer_family_agents();   // acer, acer-n, acerac, acerac2020, susacer
-std::vector<AgentFactoryEntry> baseline_agents();      // sac, td3, ppo, cdau
+std::vector<AgentFactoryEntry> reference_agents();    // random
+std::vector<AgentFactoryEntry> acer_family_agents();  // acer, acer-n, acerac, acerac2020, susacer
+std::vector<AgentFactoryEntry> baseline_agents();     // sac, td3, ppo, cdau
 
 }  // namespace finerl

@@ -1,8 +1,9 @@
 #pragma once
-// Archive: a named collection of binary blobs, the unit of checkpointing. Every component writes its whole mutable
-// state under its own key prefix ("agent/actor", "replay/obs", "rng/explore" ...). Files are written atomically
-// (temp file + fsync + rename) with a magic, a format version, the payload length and a checksum, so a truncated or
-// corrupted file is detected on read and a crash never leaves a half-written checkpoint under the real name.
+// Archive: a named collection of binary blobs, the unit of checkpointing. Every component writes its whole
+// mutable state under its own key prefix ("agent/actor", "replay/obs", "rng/explore" ...). Files are written
+// atomically (temp file + fsync + rename) with a magic, a format version, the payload length and a checksum,
+// so a truncated or corrupted file is detected on read and a crash never leaves a half-written checkpoint
+// under the real name.
 #include <cstdint>
 #include <cstring>
 #include <map>

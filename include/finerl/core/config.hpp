@@ -1,9 +1,10 @@
 #pragma once
-// Config: the tree of run settings, keyed "<section>.<name>" ("train.steps", "acerac.alpha", "env.time_divisor").
-// Loaded from YAML (nested maps are flattened to dotted keys), overridden with `--set a.b=c`, read by components
-// through typed getters that validate and record every key they read (with its default, if it was unset).
-// After all components are built, `unused_keys()` lists keys nobody read: the CLI reports them as unknown.
-// `to_yaml()` writes the fully resolved tree (every key read, defaults included) as the run's config.yaml.
+// Config: the tree of run settings, keyed "<section>.<name>" ("train.steps", "acerac.alpha",
+// "env.time_divisor"). Loaded from YAML (nested maps are flattened to dotted keys), overridden with `--set
+// a.b=c`, read by components through typed getters that validate and record every key they read (with its
+// default, if it was unset). After all components are built, `unused_keys()` lists keys nobody read: the CLI
+// reports them as unknown. `to_yaml()` writes the fully resolved tree (every key read, defaults included) as
+// the run's config.yaml.
 //
 // Errors name the key, the bad value and the accepted range, e.g.
 //   ConfigError: acerac.alpha = 1.5 is out of range: must be in [0, 1)
@@ -26,11 +27,13 @@ struct Range {
   bool lo_open = false;
   bool hi_open = false;
   static Range any() { return {}; }
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }     // (0, inf)
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }  // [0, inf)
-  static Range closed(double a, double b) { return {a, b, false, false}; }                              // [a, b]
-  static Range half_open(double a, double b) { return {a, b, false, true}; }                            // [a, b)
-  static Range open(double a, double b) { return {a, b, true, true}; }                                  // (a, b)
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }  // (0, inf)
+  static Range non_negative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }                                                                           // [0, inf)
+  static Range closed(double a, double b) { return {a, b, false, false}; }    // [a, b]
+  static Range half_open(double a, double b) { return {a, b, false, true}; }  // [a, b)
+  static Range open(double a, double b) { return {a, b, true, true}; }        // (a, b)
   static Range at_least(double a) { return {a, std::numeric_limits<double>::infinity(), false, false}; }
   bool contains(double v) const;
   std::string describe() const;  // "[0, 1)", "> 0", ">= 1" ...
@@ -46,7 +49,8 @@ class Config {
   void set_assignment(const std::string& assignment);
   void set(const std::string& key, const std::string& value);
   void set_list(const std::string& key, const std::vector<std::string>& values);
-  // Keys from `other` are copied in unless already present here (used for layering presets under user values).
+  // Keys from `other` are copied in unless already present here (used for layering presets under user
+  // values).
   void merge_defaults(const Config& other);
 
   bool has(const std::string& key) const;
@@ -88,5 +92,11 @@ class Config {
   mutable std::map<std::string, Value> values_;
   mutable std::set<std::string> used_;
 };
+
+// The candidate closest to `word` by edit distance (case-insensitive, adjacent transpositions count 1), if it
+// is close enough to be a plausible typo; used for "did you mean" hints (config keys, env and algo names).
+std::optional<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+// Shortest text that parses back to exactly `v` ("0.001", "1e-07", "3000000").
+std::string format_double(double v);
 
 }  // namespace finerl

@@ -1,6 +1,7 @@
 #pragma once
-// Error types. Every user-facing failure is one of these, with a message that names the field, the bad value and
-// what would have been accepted. The CLI maps UsageError/ConfigError to exit code 2, everything else to 1.
+// Error types. Every user-facing failure is one of these, with a message that names the field, the bad value
+// and what would have been accepted. The CLI maps UsageError/ConfigError to exit code 2, everything else
+// to 1.
 #include <stdexcept>
 #include <string>
 

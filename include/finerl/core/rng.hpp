@@ -1,8 +1,8 @@
 #pragma once
 // Seeded random streams. One run seed derives one independent stream per component (by name), so that e.g.
 // evaluation never disturbs training. The generator is xoshiro256** (tiny state, fast, exactly reproducible
-// across platforms); the normal sampler is Box-Muller with its spare value kept in the state, so a stream's whole
-// state is 5 words and checkpoints restore it exactly.
+// across platforms); the normal sampler is Box-Muller with its spare value kept in the state, so a stream's
+// whole state is 5 words and checkpoints restore it exactly.
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -26,10 +26,10 @@ class Rng {
   uint64_t derive_seed() { return next_u64(); }  // a seed for a sub-component (e.g. an env reset)
   double uniform();                              // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int64_t below(int64_t n);                      // uniform integer in [0, n), n > 0
-  double normal();                               // N(0, 1)
+  int64_t below(int64_t n);  // uniform integer in [0, n), n > 0
+  double normal();           // N(0, 1)
   double normal(double mean, double std) { return mean + std * normal(); }
-  int64_t geometric(double p);                   // number of trials to first success, support {1, 2, ...}
+  int64_t geometric(double p);  // number of trials to first success, support {1, 2, ...}
   bool bernoulli(double p) { return uniform() < p; }
 
   const RngState& state() const { return state_; }

@@ -1,10 +1,11 @@
 #pragma once
 // The environment interface, with Gymnasium semantics:
 //  * `terminated`: the MDP reached a terminal state (no bootstrapping through it);
-//  * `truncated`: the episode was cut (time limit); the returned `obs` is the TRUE final observation of the episode,
+//  * `truncated`: the episode was cut (time limit); the returned `obs` is the TRUE final observation of the
+//  episode,
 //    so learners can bootstrap from it. The next call must be reset().
-// Envs act in their native action box; make_env() wraps them so agents see actions in [-1, 1] (RescaleAction) and
-// a time limit (TimeLimit). Envs know nothing of learning.
+// Envs act in their native action box; make_env() wraps them so agents see actions in [-1, 1] (RescaleAction)
+// and a time limit (TimeLimit). Envs know nothing of learning.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -17,10 +18,10 @@
 namespace finerl {
 
 struct EnvSpec {
-  std::string id;          // registry name, e.g. "Hopper"
-  Box observation;         // observation bounds (may be infinite)
-  Box action;              // action bounds the env accepts
-  double dt = 0.0;         // control period in seconds (base dt / time_divisor)
+  std::string id;             // registry name, e.g. "Hopper"
+  Box observation;            // observation bounds (may be infinite)
+  Box action;                 // action bounds the env accepts
+  double dt = 0.0;            // control period in seconds (base dt / time_divisor)
   int max_episode_steps = 0;  // time limit in env steps (0 = none); base limit * time_divisor
   int time_divisor = 1;
 };
@@ -51,7 +52,8 @@ class Env {
   virtual const EnvSpec& spec() const = 0;
   // Starts an episode. The seed fully determines the initial state (Gymnasium reset(seed=...)).
   virtual std::span<const float> reset(uint64_t seed) = 0;
-  // Applies `action` (size spec().action.dim(); must be finite: a NaN/inf throws EnvError naming the env and index).
+  // Applies `action` (size spec().action.dim(); must be finite: a NaN/inf throws EnvError naming the env and
+  // index).
   virtual StepResult step(std::span<const float> action) = 0;
   virtual std::span<const InfoTerm> info() const { return {}; }
   // Exact mid-episode state (physics + counters) for checkpoints; set_state restores it bit for bit.
@@ -67,8 +69,8 @@ struct EnvOptions {
   bool rescale_actions = true;  // wrap so the agent acts in [-1, 1]
 };
 
-// Creates a registered env ("Pendulum", "HalfCheetah", "Hopper-v4" ...). Unknown names throw UsageError listing
-// the known ones.
+// Creates a registered env ("Pendulum", "HalfCheetah", "Hopper-v4" ...). Unknown names throw UsageError
+// listing the known ones.
 std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& opts = {});
 std::vector<std::string> list_envs();  // canonical names, sorted
 }  // namespace finerl

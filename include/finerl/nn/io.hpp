@@ -1,6 +1,6 @@
 #pragma once
-// Saving network weights, optimiser states, tensors and torch generators into a finerl Archive (checkpoint), and
-// applying thread settings. Loading checks names and shapes and throws CheckpointError on a mismatch.
+// Saving network weights, optimiser states, tensors and torch generators into a finerl Archive (checkpoint),
+// and applying thread settings. Loading checks names and shapes and throws CheckpointError on a mismatch.
 #include <torch/torch.h>
 
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// Optimiser helpers: Adam with configurable eps (Keras' 1e-7 for the ACER family, torch's 1e-8 for baselines) and
-// Polyak averaging of target networks.
+// Optimiser helpers: Adam with configurable eps (Keras' 1e-7 for the ACER family, torch's 1e-8 for baselines)
+// and Polyak averaging of target networks.
 #include <torch/torch.h>
 
 #include <memory>

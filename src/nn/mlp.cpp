@@ -1,0 +1,53 @@
+#include "finerl/nn/mlp.hpp"
+
+#include "finerl/core/error.hpp"
+
+namespace finerl::nn {
+
+Activation parse_activation(const std::string& s) {
+  if (s == "tanh") return Activation::Tanh;
+  if (s == "relu") return Activation::ReLU;
+  throw ConfigError("activation '" + s + "' is not supported: must be one of tanh, relu");
+}
+
+Init parse_init(const std::string& s) {
+  if (s == "normc") return Init::Normc;
+  if (s == "torch") return Init::TorchDefault;
+  throw ConfigError("init '" + s + "' is not supported: must be one of normc, torch");
+}
+
+void normc_init_(torch::nn::Linear& layer, double gain) {
+  torch::NoGradGuard no_grad;
+  auto w = torch::randn_like(layer->weight);
+  w *=
+      gain / w.pow(2).sum(1, /*keepdim=*/true).sqrt();  // unit L2 norm of each output unit's incoming weights
+  layer->weight.copy_(w);
+  if (layer->bias.defined()) layer->bias.zero_();
+}
+
+MlpImpl::MlpImpl(const MlpSpec& spec) : spec_(spec) {
+  int64_t in = spec.in;
+  std::vector<int64_t> sizes = spec.hidden;
+  sizes.push_back(spec.out);
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    torch::nn::Linear lin = register_module("linear" + std::to_string(i), torch::nn::Linear(in, sizes[i]));
+    const bool head = i + 1 == sizes.size();
+    if (spec.init == Init::Normc) normc_init_(lin, head ? spec.head_gain : 1.0);
+    layers_.push_back(lin);
+    if (!head && spec.layer_norm)
+      norms_.push_back(register_module("norm" + std::to_string(i),
+                                       torch::nn::LayerNorm(torch::nn::LayerNormOptions({sizes[i]}))));
+    in = sizes[i];
+  }
+}
+
+torch::Tensor MlpImpl::forward(torch::Tensor x) {
+  for (size_t i = 0; i + 1 < layers_.size(); ++i) {
+    x = layers_[i]->forward(x);
+    if (spec_.layer_norm) x = norms_[i]->forward(x);
+    x = spec_.activation == Activation::Tanh ? torch::tanh(x) : torch::relu(x);
+  }
+  return layers_.back()->forward(x);
+}
+
+}  // namespace finerl::nn

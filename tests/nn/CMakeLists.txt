@@ -1,0 +1,1 @@
+finerl_test(NAME test_nn SOURCES test_nn.cpp DEPS finerl_nn)

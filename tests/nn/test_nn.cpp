@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include "finerl/nn/io.hpp"
+#include "finerl/nn/mlp.hpp"
+#include "finerl/nn/optim.hpp"
+#include "finerl/nn/threads.hpp"
+
+using namespace finerl;
+
+TEST(Mlp, ShapesAndActivation) {
+  nn::Mlp mlp(nn::MlpSpec{.in = 5, .hidden = {16, 8}, .out = 3});
+  auto y = mlp->forward(torch::randn({7, 5}));
+  EXPECT_EQ(y.sizes(), (std::vector<int64_t>{7, 3}));
+  EXPECT_EQ(mlp->parameters().size(), 6u);
+}
+
+TEST(Mlp, NormcGivesUnitRowNormsAndZeroBias) {
+  torch::manual_seed(0);
+  nn::Mlp mlp(nn::MlpSpec{.in = 10, .hidden = {32}, .out = 4, .head_gain = 0.5});
+  const auto params = mlp->named_parameters();
+  const auto w0 = params["linear0.weight"];
+  EXPECT_TRUE(torch::allclose(w0.pow(2).sum(1).sqrt(), torch::ones({32}), 1e-5, 1e-5));
+  const auto w1 = params["linear1.weight"];
+  EXPECT_TRUE(torch::allclose(w1.pow(2).sum(1).sqrt(), torch::full({4}, 0.5), 1e-5, 1e-5));
+  EXPECT_EQ(params["linear0.bias"].abs().sum().item<float>(), 0.0f);
+}
+
+TEST(Mlp, ParseErrorsNameTheValue) {
+  try {
+    nn::parse_activation("sigmoid");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sigmoid"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("tanh, relu"), std::string::npos);
+  }
+}
+
+TEST(Optim, PolyakAndHardUpdate) {
+  nn::Mlp a(nn::MlpSpec{.in = 3, .hidden = {4}, .out = 1});
+  nn::Mlp b(nn::MlpSpec{.in = 3, .hidden = {4}, .out = 1});
+  const auto a0 = a->parameters()[0].clone();
+  const auto b0 = b->parameters()[0].clone();
+  nn::polyak_update(*a, *b, 0.25);
+  EXPECT_TRUE(torch::allclose(a->parameters()[0], 0.75 * a0 + 0.25 * b0));
+  nn::hard_update(*a, *b);
+  EXPECT_TRUE(torch::equal(a->parameters()[0], b->parameters()[0]));
+}
+
+TEST(Optim, AdamEpsIsConfigurable) {
+  nn::Mlp a(nn::MlpSpec{.in = 3, .hidden = {4}, .out = 1});
+  auto opt = nn::make_adam(a->parameters(), {.lr = 1e-3, .eps = 1e-7});
+  const auto& o = static_cast<const torch::optim::AdamOptions&>(opt->defaults());
+  EXPECT_DOUBLE_EQ(o.eps(), 1e-7);
+  EXPECT_DOUBLE_EQ(o.lr(), 1e-3);
+}
+
+TEST(Io, ModuleOptimizerGeneratorRoundTrip) {
+  nn::Mlp a(nn::MlpSpec{.in = 3, .hidden = {4}, .out = 2});
+  auto opt = nn::make_adam(a->parameters(), {});
+  auto loss = a->forward(torch::randn({5, 3})).pow(2).sum();
+  loss.backward();
+  opt->step();
+  auto gen = nn::make_generator(42);
+  torch::randn({3}, gen);
+  Archive ar;
+  nn::save_module(ar, "net", *a);
+  nn::save_optimizer(ar, "opt", *opt);
+  nn::save_generator(ar, "gen", gen);
+  const auto expected_next = torch::randn({4}, gen);
+
+  const Archive back = Archive::deserialize(ar.serialize());
+  nn::Mlp b(nn::MlpSpec{.in = 3, .hidden = {4}, .out = 2});
+  auto opt_b = nn::make_adam(b->parameters(), {});
+  nn::load_module(back, "net", *b);
+  nn::load_optimizer(back, "opt", *opt_b);
+  auto gen_b = nn::make_generator(7);
+  nn::load_generator(back, "gen", gen_b);
+  for (size_t i = 0; i < a->parameters().size(); ++i)
+    EXPECT_TRUE(torch::equal(a->parameters()[i], b->parameters()[i]));
+  EXPECT_TRUE(torch::equal(torch::randn({4}, gen_b), expected_next));
+
+  // The same update applied to both continues identically (optimiser moments restored).
+  auto x = torch::randn({5, 3});
+  for (auto* p : {&a, &b}) {
+    auto& net = *p;
+    auto& o = (p == &a) ? opt : opt_b;
+    o->zero_grad();
+    net->forward(x).pow(2).sum().backward();
+    o->step();
+  }
+  for (size_t i = 0; i < a->parameters().size(); ++i)
+    EXPECT_TRUE(torch::equal(a->parameters()[i], b->parameters()[i]));
+}
+
+TEST(Io, ArchitectureMismatchIsACheckpointError) {
+  nn::Mlp a(nn::MlpSpec{.in = 3, .hidden = {4}, .out = 2});
+  Archive ar;
+  nn::save_module(ar, "net", *a);
+  nn::Mlp b(nn::MlpSpec{.in = 3, .hidden = {8}, .out = 2});
+  EXPECT_THROW(nn::load_module(ar, "net", *b), CheckpointError);
+  EXPECT_THROW(nn::load_module(ar, "missing", *b), CheckpointError);
+}
+
+TEST(Threads, ConfigureSetsTorchToOneThread) {
+  const auto info = nn::configure_threads(2);
+  EXPECT_EQ(info.torch_intra_op, 1);
+  if (info.blas >= 0) {
+    EXPECT_EQ(info.blas, 2);
+  }
+  EXPECT_FALSE(info.describe().empty());
+}
