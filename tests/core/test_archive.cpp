@@ -1,0 +1,169 @@
+// Archive: round trips, and every way a checkpoint file can be wrong is detected with a CheckpointError.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "finerl/core/archive.hpp"
+
+namespace finerl {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string checkpoint_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a CheckpointError";
+  return "";
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+void write_all(const std::string& path, const std::string& data) {
+  std::ofstream(path, std::ios::binary).write(data.data(), static_cast<std::streamsize>(data.size()));
+}
+
+struct Pod {
+  int32_t a;
+  double b;
+};
+
+Archive sample() {
+  Archive a;
+  a.put<int64_t>("train/step", 123456789);
+  a.put<Pod>("pod", Pod{-3, 2.5});
+  a.put_vector<float>("replay/obs", {1.f, -2.f, 3.5f});
+  a.put_string("config", "train:\n  steps: 10\n");
+  a.put_bytes("empty", "");
+  Rng r(5);
+  r.normal();
+  a.put_rng("rng/explore", r);
+  return a;
+}
+
+class ArchiveFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("finerl_test_archive_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    path_ = (dir_ / "ckpt.bin").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  std::string path_;
+};
+
+TEST(Archive, InMemoryRoundTrip) {
+  const Archive a = sample();
+  const Archive b = Archive::deserialize(a.serialize());
+  EXPECT_EQ(b.keys(), a.keys());
+  EXPECT_EQ(b.get<int64_t>("train/step"), 123456789);
+  EXPECT_EQ(b.get<Pod>("pod").a, -3);
+  EXPECT_EQ(b.get<Pod>("pod").b, 2.5);
+  EXPECT_EQ(b.get_vector<float>("replay/obs"), (std::vector<float>{1.f, -2.f, 3.5f}));
+  EXPECT_EQ(b.get_string("config"), "train:\n  steps: 10\n");
+  EXPECT_EQ(b.get_bytes("empty"), "");
+  std::vector<float> into(3);
+  b.get_into<float>("replay/obs", into);
+  EXPECT_EQ(into[2], 3.5f);
+  Rng r(0), ref(5);
+  ref.normal();
+  b.get_rng("rng/explore", r);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(r.normal(), ref.normal());
+  EXPECT_TRUE(b.has("pod"));
+  EXPECT_FALSE(b.has("nope"));
+  EXPECT_EQ(Archive::deserialize(Archive().serialize()).keys().size(), 0u);
+}
+
+TEST(Archive, MissingKeyAndSizeMismatch) {
+  const Archive a = sample();
+  EXPECT_EQ(checkpoint_error([&] { a.get_bytes("agent/actor"); }),
+            "archive has no entry 'agent/actor' (incompatible or incomplete checkpoint)");
+  EXPECT_EQ(checkpoint_error([&] { a.get<int32_t>("train/step"); }),
+            "archive entry 'train/step' has 8 bytes, expected 4 (mismatched checkpoint)");
+  std::vector<float> wrong(4);
+  EXPECT_EQ(checkpoint_error([&] { a.get_into<float>("replay/obs", wrong); }),
+            "archive entry 'replay/obs' has 12 bytes, expected 16 (mismatched checkpoint)");
+  EXPECT_NE(checkpoint_error([&] { a.get_vector<double>("replay/obs"); }).find("mismatched"),
+            std::string::npos);
+}
+
+TEST_F(ArchiveFiles, FileRoundTripAndAtomicWrite) {
+  sample().write_file(path_);
+  EXPECT_FALSE(fs::exists(path_ + ".tmp"));
+  const Archive b = Archive::read_file(path_);
+  EXPECT_EQ(b.keys(), sample().keys());
+  EXPECT_EQ(b.get<int64_t>("train/step"), 123456789);
+  // Overwriting an existing checkpoint replaces it whole and leaves no temp file.
+  Archive c;
+  c.put<int>("x", 1);
+  c.write_file(path_);
+  EXPECT_FALSE(fs::exists(path_ + ".tmp"));
+  EXPECT_EQ(Archive::read_file(path_).keys(), std::vector<std::string>{"x"});
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"ckpt.bin"});
+}
+
+TEST_F(ArchiveFiles, TruncatedFile) {
+  sample().write_file(path_);
+  const std::string data = read_all(path_);
+  for (size_t keep : {data.size() - 1, data.size() / 2, size_t{20}, size_t{4}}) {
+    write_all(path_, data.substr(0, keep));
+    const std::string m = checkpoint_error([&] { Archive::read_file(path_); });
+    EXPECT_NE(m.find("checkpoint '" + path_ + "'"), std::string::npos) << m;
+    EXPECT_TRUE(m.find("truncated") != std::string::npos || m.find("bad magic") != std::string::npos) << m;
+  }
+  write_all(path_, data.substr(0, data.size() - 1));
+  EXPECT_NE(checkpoint_error([&] { Archive::read_file(path_); }).find("truncated"), std::string::npos);
+}
+
+TEST_F(ArchiveFiles, FlippedByteFailsTheChecksum) {
+  sample().write_file(path_);
+  std::string data = read_all(path_);
+  data[data.size() - 3] ^= 0x10;
+  write_all(path_, data);
+  EXPECT_EQ(checkpoint_error([&] { Archive::read_file(path_); }),
+            "checkpoint '" + path_ + "': checksum mismatch (corrupt file)");
+}
+
+TEST_F(ArchiveFiles, BadMagicAndWrongVersion) {
+  std::string data = sample().serialize();
+  std::string bad = data;
+  bad[0] = 'X';
+  write_all(path_, bad);
+  EXPECT_EQ(checkpoint_error([&] { Archive::read_file(path_); }),
+            "checkpoint '" + path_ + "': not a finerl archive (bad magic)");
+  std::string v = data;
+  const uint32_t other = Archive::kFormatVersion + 1;
+  std::memcpy(v.data() + 8, &other, 4);
+  write_all(path_, v);
+  EXPECT_EQ(checkpoint_error([&] { Archive::read_file(path_); }),
+            "checkpoint '" + path_ + "': format version " + std::to_string(other) +
+                ", this build reads version " + std::to_string(Archive::kFormatVersion));
+  write_all(path_, "");
+  EXPECT_NE(checkpoint_error([&] { Archive::read_file(path_); }).find("bad magic"), std::string::npos);
+  EXPECT_EQ(checkpoint_error([&] { Archive::read_file((dir_ / "missing").string()); }),
+            "cannot open checkpoint '" + (dir_ / "missing").string() + "'");
+}
+
+TEST_F(ArchiveFiles, UnwritableDirectoryIsAnIoError) {
+  EXPECT_THROW(sample().write_file((dir_ / "no" / "such" / "dir" / "x.bin").string()), IoError);
+}
+
+}  // namespace
+}  // namespace finerl
