@@ -7,3 +7,4 @@ file(GLOB FINERL_GRID_UNDER_TEST CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tra
 finerl_test(test_grid SOURCES ${FINERL_GRID_TEST_SOURCES} ${FINERL_GRID_UNDER_TEST}
   DEPS finerl_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 target_include_directories(test_grid PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(test_grid PRIVATE FINERL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,19 @@
+# SusACER ablation (Lyskawa, Wawrzynski, ICONIP 2023; thesis ch. 4): expected action duration at the start
+# E0 in {2, 4, 8} x annealing horizon T_E in {3e4, 1e5, 3e5} (E_t = E0 + (1 - E0) min(t / T_E, 1)), d = 1,
+# 4 tasks x 5 seeds = 180 cells. The paper picks per task the (E0, T_E) with the highest AULC (its Table 1:
+# Ant (4, 3e4), HalfCheetah (4, 3e5), Hopper (2, 3e5), Walker2d (2, 1e5)); `finerl report` ranks the variants.
+# Other hyperparameters: the susacer defaults (acer_family.md §5.2: gamma 0.99, n 8, b 3, sigma 0.4, ...).
+name: susacer_ablation
+description: SusACER E0 x T_E ablation (susacer.e0 in {2,4,8} x susacer.te in {3e4,1e5,3e5}), d = 1, 5 seeds
+algos: [susacer]
+envs: [Ant, HalfCheetah, Hopper, Walker2d]
+time_divisors: [1]
+seeds: 5
+budget:
+  steps: 3e6
+  eval_every: 30000
+  eval_episodes: 5
+sweep:
+  susacer.e0: [2, 4, 8]
+  susacer.te: [3e4, 1e5, 3e5]
+scale_keys: [susacer.te]   # T_E is a horizon in env steps: --scale shrinks it with the budget

@@ -1,0 +1,346 @@
+// Experiment plans: YAML -> list of cells. Format in include/finerl/train/plan.hpp and docs/reproduce.md.
+#include "finerl/train/plan.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "finerl/core/error.hpp"
+
+namespace finerl {
+namespace {
+
+struct Variant {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> sets;
+};
+
+struct Override {
+  std::map<std::string, std::vector<std::string>> when;  // field -> accepted values
+  std::vector<std::pair<std::string, std::string>> sets;
+};
+
+[[noreturn]] void fail(const std::string& source, const std::string& msg) {
+  throw ConfigError("plan " + source + ": " + msg);
+}
+
+std::optional<double> as_number(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// Shortest text that reads back as `v`; integers without a decimal point.
+std::string format_number(double v) {
+  if (v == std::round(v) && std::fabs(v) < 9e15) return std::to_string(static_cast<int64_t>(v));
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string scalar(const YAML::Node& n, const std::string& source, const std::string& field) {
+  if (!n.IsScalar()) fail(source, field + " must be a scalar value");
+  return n.Scalar();
+}
+
+std::vector<std::string> scalar_list(const YAML::Node& n, const std::string& source,
+                                     const std::string& field) {
+  std::vector<std::string> out;
+  if (n.IsScalar()) {
+    out.push_back(n.Scalar());
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) out.push_back(scalar(item, source, field + "[]"));
+  } else {
+    fail(source, field + " must be a value or a list of values");
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> set_map(const YAML::Node& n, const std::string& source,
+                                                         const std::string& field) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!n) return out;
+  if (!n.IsMap()) fail(source, field + " must be a map of config keys to values ({key: value, ...})");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (kv.second.IsSequence()) {  // a list value, passed as a YAML flow sequence
+      std::string v = "[";
+      for (size_t i = 0; i < kv.second.size(); ++i) v += (i ? ", " : "") + scalar(kv.second[i], source, key);
+      out.emplace_back(key, v + "]");
+    } else {
+      out.emplace_back(key, scalar(kv.second, source, field + "." + key));
+    }
+  }
+  return out;
+}
+
+std::string sanitize(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-') ? c : '_';
+  return out;
+}
+
+int64_t positive_int(const std::string& text, const std::string& source, const std::string& field) {
+  const auto v = as_number(text);
+  if (!v || *v != std::round(*v) || *v < 1 || *v > 9e15)
+    fail(source, field + " = " + text + " must be a positive integer (3e6 style accepted)");
+  return static_cast<int64_t>(*v);
+}
+
+int64_t scaled(int64_t base, double factor) {
+  return std::max<int64_t>(1, static_cast<int64_t>(std::llround(static_cast<double>(base) * factor)));
+}
+
+bool matches(const Override& o, const PlanCell& c) {
+  for (const auto& [field, values] : o.when) {
+    const std::string have = field == "algo"  ? c.algo
+                             : field == "env" ? c.env
+                             : field == "d"   ? std::to_string(c.time_divisor)
+                                              : c.variant;
+    bool any = false;
+    for (const auto& v : values) any = any || v == have;
+    if (!any) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Plan parse_plan(const std::string& yaml_text, const std::string& source, double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    fail(source, "--scale = " + std::to_string(scale) + " must be > 0");
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    fail(source, std::string("malformed YAML: ") + e.what());
+  }
+  if (!root.IsMap()) fail(source, "must be a YAML map with keys name, algos, envs, seeds, budget ...");
+  static const std::set<std::string> known{
+      "name",   "description", "algos",     "envs",     "time_divisors", "seeds",         "budget",
+      "preset", "set",         "overrides", "variants", "sweep",         "variant_algos", "scale_keys"};
+  for (const auto& kv : root) {
+    const std::string k = kv.first.Scalar();
+    if (!known.count(k)) {
+      std::string all;
+      for (const auto& n : known) all += (all.empty() ? "" : ", ") + n;
+      fail(source, "unknown field '" + k + "' (known: " + all + ")");
+    }
+  }
+  Plan plan;
+  plan.source = source;
+  plan.scale = scale;
+  plan.name = root["name"] ? sanitize(scalar(root["name"], source, "name")) : "grid";
+  plan.description = root["description"] ? scalar(root["description"], source, "description") : "";
+  for (const char* req : {"algos", "envs", "seeds", "budget"})
+    if (!root[req]) fail(source, std::string("missing required field '") + req + "'");
+  const auto algos = scalar_list(root["algos"], source, "algos");
+  const auto envs = scalar_list(root["envs"], source, "envs");
+  std::vector<int> divisors{1};
+  if (root["time_divisors"]) {
+    divisors.clear();
+    for (const auto& s : scalar_list(root["time_divisors"], source, "time_divisors"))
+      divisors.push_back(static_cast<int>(positive_int(s, source, "time_divisors[]")));
+  }
+  std::vector<int64_t> seeds;
+  if (root["seeds"].IsScalar()) {
+    const int64_t n = positive_int(root["seeds"].Scalar(), source, "seeds (a count)");
+    for (int64_t s = 0; s < n; ++s) seeds.push_back(s);
+  } else {
+    for (const auto& s : scalar_list(root["seeds"], source, "seeds")) {
+      const auto v = as_number(s);
+      if (!v || *v != std::round(*v) || *v < 0) fail(source, "seeds[] = " + s + " must be an integer >= 0");
+      seeds.push_back(static_cast<int64_t>(*v));
+    }
+  }
+  if (algos.empty() || envs.empty() || divisors.empty() || seeds.empty())
+    fail(source, "algos, envs, time_divisors and seeds must not be empty");
+
+  const YAML::Node budget = root["budget"];
+  if (!budget.IsMap() || !budget["steps"] || !budget["eval_every"])
+    fail(source, "budget must be a map with at least steps and eval_every (base d = 1 values)");
+  for (const auto& kv : budget) {
+    const std::string k = kv.first.Scalar();
+    if (k != "steps" && k != "eval_every" && k != "eval_episodes" && k != "learning_starts")
+      fail(source,
+           "unknown field budget." + k + " (known: steps, eval_every, eval_episodes, learning_starts)");
+  }
+  const int64_t base_steps =
+      positive_int(scalar(budget["steps"], source, "budget.steps"), source, "budget.steps");
+  const int64_t base_eval =
+      positive_int(scalar(budget["eval_every"], source, "budget.eval_every"), source, "budget.eval_every");
+  const int64_t eval_episodes =
+      budget["eval_episodes"] ? positive_int(scalar(budget["eval_episodes"], source, "budget.eval_episodes"),
+                                             source, "budget.eval_episodes")
+                              : 0;
+  const int64_t base_ls =
+      budget["learning_starts"]
+          ? positive_int(scalar(budget["learning_starts"], source, "budget.learning_starts"), source,
+                         "budget.learning_starts")
+          : -1;
+  // preset: one name for all algos ("{algo}" is replaced by the algo name) or a map algo -> preset name.
+  std::map<std::string, std::string> preset_by_algo;
+  std::string preset_all;
+  if (root["preset"]) {
+    if (root["preset"].IsMap()) {
+      for (const auto& kv : root["preset"])
+        preset_by_algo[kv.first.Scalar()] = scalar(kv.second, source, "preset");
+    } else {
+      preset_all = scalar(root["preset"], source, "preset");
+    }
+  }
+  auto preset_for = [&](const std::string& algo) {
+    if (!preset_by_algo.empty()) return preset_by_algo.count(algo) ? preset_by_algo.at(algo) : std::string();
+    std::string p = preset_all;
+    for (auto pos = p.find("{algo}"); pos != std::string::npos; pos = p.find("{algo}"))
+      p.replace(pos, 6, algo);
+    return p;
+  };
+  const auto common = set_map(root["set"], source, "set");
+
+  std::vector<Override> overrides;
+  if (root["overrides"]) {
+    if (!root["overrides"].IsSequence())
+      fail(source, "overrides must be a list of {when: {...}, set: {...}}");
+    for (const auto& o : root["overrides"]) {
+      Override ov;
+      if (!o["when"] || !o["when"].IsMap() || !o["set"])
+        fail(source,
+             "each overrides[] entry needs when: {algo|env|d|variant: value(s)} and set: {key: value}");
+      for (const auto& kv : o["when"]) {
+        const std::string f = kv.first.Scalar();
+        if (f != "algo" && f != "env" && f != "d" && f != "variant")
+          fail(source, "overrides[].when." + f + " is not a cell field (allowed: algo, env, d, variant)");
+        ov.when[f] = scalar_list(kv.second, source, "overrides[].when." + f);
+      }
+      ov.sets = set_map(o["set"], source, "overrides[].set");
+      overrides.push_back(std::move(ov));
+    }
+  }
+
+  std::vector<Variant> variants;
+  if (root["variants"]) {
+    if (!root["variants"].IsSequence()) fail(source, "variants must be a list of {name: ..., set: {...}}");
+    for (const auto& v : root["variants"]) {
+      if (!v["name"]) fail(source, "each variants[] entry needs a name");
+      variants.push_back(
+          {sanitize(scalar(v["name"], source, "variants[].name")), set_map(v["set"], source, "set")});
+    }
+  }
+  if (root["sweep"]) {
+    if (!root["sweep"].IsMap()) fail(source, "sweep must be a map {config.key: [values...]}");
+    std::vector<Variant> product{{"", {}}};
+    for (const auto& kv : root["sweep"]) {
+      const std::string key = kv.first.Scalar();
+      const std::string shortname = key.substr(key.rfind('.') + 1);
+      std::vector<Variant> next;
+      for (const auto& p : product)
+        for (const auto& val : scalar_list(kv.second, source, "sweep." + key)) {
+          Variant v = p;
+          v.name += (v.name.empty() ? "" : "-") + shortname + "_" + sanitize(val);
+          v.sets.emplace_back(key, val);
+          next.push_back(std::move(v));
+        }
+      product = std::move(next);
+    }
+    variants.insert(variants.end(), product.begin(), product.end());
+  }
+  std::set<std::string> variant_algos;
+  if (root["variant_algos"])
+    for (const auto& a : scalar_list(root["variant_algos"], source, "variant_algos")) variant_algos.insert(a);
+  std::set<std::string> scale_keys;
+  if (root["scale_keys"])
+    for (const auto& k : scalar_list(root["scale_keys"], source, "scale_keys")) scale_keys.insert(k);
+
+  auto scale_value = [&](const std::string& key, const std::string& value) {
+    if (scale == 1.0 || !scale_keys.count(key)) return value;
+    const auto v = as_number(value);
+    if (!v) fail(source, "scale_keys names " + key + " but its value '" + value + "' is not a number");
+    if (*v == std::round(*v))
+      return format_number(static_cast<double>(scaled(static_cast<int64_t>(*v), scale)));
+    return format_number(*v * scale);
+  };
+
+  std::set<std::string> names;
+  for (int64_t seed : seeds)
+    for (const auto& env : envs)
+      for (int d : divisors)
+        for (const auto& algo : algos) {
+          const bool use_variants = !variants.empty() && (variant_algos.empty() || variant_algos.count(algo));
+          const std::vector<Variant> vs = use_variants ? variants : std::vector<Variant>{{"", {}}};
+          for (const auto& var : vs) {
+            PlanCell c;
+            c.index = static_cast<int>(plan.cells.size());
+            c.algo = algo;
+            c.env = env;
+            c.time_divisor = d;
+            c.seed = seed;
+            c.variant = var.name;
+            c.preset = preset_for(algo);
+            c.steps = scaled(base_steps * d, scale);
+            c.eval_every = scaled(base_eval * d, scale);
+            c.eval_episodes = eval_episodes;
+            if (base_ls >= 0)
+              c.sets.emplace_back("train.learning_starts", std::to_string(scaled(base_ls, scale)));
+            for (const auto& [k, v] : common) c.sets.emplace_back(k, scale_value(k, v));
+            for (const auto& [k, v] : var.sets) c.sets.emplace_back(k, scale_value(k, v));
+            for (const auto& o : overrides)
+              if (matches(o, c))
+                for (const auto& [k, v] : o.sets) c.sets.emplace_back(k, scale_value(k, v));
+            c.name = sanitize(env) + "-d" + std::to_string(d) + "-" + sanitize(algo) +
+                     (var.name.empty() ? "" : "-" + var.name) + "-s" + std::to_string(seed);
+            if (!names.insert(c.name).second) fail(source, "two cells are both named " + c.name);
+            plan.cells.push_back(std::move(c));
+          }
+        }
+  return plan;
+}
+
+Plan load_plan(const std::string& path, double scale) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("--plan " + path + ": cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_plan(ss.str(), path, scale);
+}
+
+std::vector<std::string> train_args(const PlanCell& c, const std::string& run_dir, int threads) {
+  std::vector<std::string> a{"--algo",         c.algo,
+                             "--env",          c.env,
+                             "--time-divisor", std::to_string(c.time_divisor),
+                             "--seed",         std::to_string(c.seed),
+                             "--steps",        std::to_string(c.steps),
+                             "--out",          run_dir,
+                             "--threads",      std::to_string(threads)};
+  if (!c.preset.empty()) a.insert(a.end(), {"--preset", c.preset});
+  a.insert(a.end(), {"--set", "train.eval_every=" + std::to_string(c.eval_every)});
+  if (c.eval_episodes > 0)
+    a.insert(a.end(), {"--set", "train.eval_episodes=" + std::to_string(c.eval_episodes)});
+  for (const auto& [k, v] : c.sets) a.insert(a.end(), {"--set", k + "=" + v});
+  return a;
+}
+
+std::string shell_quote(const std::string& s) {
+  bool plain = !s.empty();
+  for (char c : s)
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) ||
+                      std::string("._-/=+,:@%").find(c) != std::string::npos);
+  if (plain) return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace finerl

@@ -1,0 +1,219 @@
+// Plan expansion: cell counts, stable names, budgets x d, --scale, overrides, variants, errors, shipped
+// plans.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "finerl/core/error.hpp"
+#include "finerl/train/plan.hpp"
+
+namespace finerl {
+namespace {
+
+std::string source_dir() {
+  const char* s = std::getenv("FINERL_SOURCE_DIR");
+  return s ? s : FINERL_TEST_SOURCE_DIR;
+}
+
+std::map<std::string, std::string> sets_of(const PlanCell& c) {
+  std::map<std::string, std::string> m;
+  for (const auto& [k, v] : c.sets) m[k] = v;  // later entries win, as with repeated --set
+  return m;
+}
+
+const char* kPlan = R"(
+name: t
+algos: [acer, susacer]
+envs: [Hopper, Ant]
+time_divisors: [1, 3]
+seeds: [0, 7]
+budget: {steps: 3e6, eval_every: 30000, eval_episodes: 5, learning_starts: 1e4}
+preset: "{algo}/tnnls"
+set: {train.checkpoint_every: 100000}
+overrides:
+  - when: {algo: susacer, env: Ant}
+    set: {susacer.e0: 4}
+  - when: {d: 3}
+    set: {acer.b: 3}
+)";
+
+TEST(Plan, ExpandsCartesianProductSeedMajor) {
+  const Plan p = parse_plan(kPlan, "t.yaml");
+  ASSERT_EQ(p.cells.size(), 2u * 2 * 2 * 2);
+  EXPECT_EQ(p.cells[0].name, "Hopper-d1-acer-s0");
+  EXPECT_EQ(p.cells[1].name, "Hopper-d1-susacer-s0");
+  EXPECT_EQ(p.cells[2].name, "Hopper-d3-acer-s0");
+  EXPECT_EQ(p.cells[8].name, "Hopper-d1-acer-s7");  // seed outermost
+  std::set<std::string> names;
+  for (size_t i = 0; i < p.cells.size(); ++i) {
+    EXPECT_EQ(p.cells[i].index, static_cast<int>(i));
+    names.insert(p.cells[i].name);
+  }
+  EXPECT_EQ(names.size(), p.cells.size());
+  const PlanCell& c = p.cells[2];  // Hopper d3 acer
+  EXPECT_EQ(c.steps, 9'000'000);
+  EXPECT_EQ(c.eval_every, 90'000);
+  EXPECT_EQ(c.eval_episodes, 5);
+  EXPECT_EQ(c.preset, "acer/tnnls");
+  auto s = sets_of(c);
+  EXPECT_EQ(s["train.learning_starts"], "10000");  // base value: the trainer scales it with d
+  EXPECT_EQ(s["acer.b"], "3");
+  EXPECT_EQ(s["train.checkpoint_every"], "100000");
+  EXPECT_FALSE(s.count("susacer.e0"));
+  // susacer on Ant at d = 1 gets its override, not the d = 3 one.
+  const PlanCell& ant = p.cells[5];
+  EXPECT_EQ(ant.name, "Ant-d1-susacer-s0");
+  EXPECT_EQ(sets_of(ant)["susacer.e0"], "4");
+  EXPECT_FALSE(sets_of(ant).count("acer.b"));
+}
+
+TEST(Plan, TrainArgsAndListing) {
+  const Plan p = parse_plan(kPlan, "t.yaml");
+  const auto a = train_args(p.cells[2], "runs/t/Hopper-d3-acer-s0", 1);
+  const std::vector<std::string> head{"--algo",         "acer",
+                                      "--env",          "Hopper",
+                                      "--time-divisor", "3",
+                                      "--seed",         "0",
+                                      "--steps",        "9000000",
+                                      "--out",          "runs/t/Hopper-d3-acer-s0",
+                                      "--threads",      "1",
+                                      "--preset",       "acer/tnnls",
+                                      "--set",          "train.eval_every=90000",
+                                      "--set",          "train.eval_episodes=5"};
+  ASSERT_GE(a.size(), head.size());
+  EXPECT_EQ(std::vector<std::string>(a.begin(), a.begin() + static_cast<long>(head.size())), head);
+  EXPECT_EQ(shell_quote("plain/path-1.yaml"), "plain/path-1.yaml");
+  EXPECT_EQ(shell_quote("a b"), "'a b'");
+  EXPECT_EQ(shell_quote("it's"), "'it'\\''s'");
+  EXPECT_EQ(shell_quote("[256, 256]"), "'[256, 256]'");
+}
+
+TEST(Plan, ScaleShrinksEveryBudget) {
+  const Plan p = parse_plan(R"(
+name: s
+algos: [susacer]
+envs: [Hopper]
+time_divisors: [1, 10]
+seeds: 1
+budget: {steps: 3e6, eval_every: 30000, learning_starts: 1e4}
+sweep: {susacer.e0: [2, 8], susacer.te: [3e4, 1e5]}
+scale_keys: [susacer.te]
+)",
+                            "s.yaml", 0.1);
+  ASSERT_EQ(p.cells.size(), 2u * 4);
+  const PlanCell& c = p.cells[1];
+  EXPECT_EQ(c.name, "Hopper-d1-susacer-e0_2-te_1e5-s0");
+  EXPECT_EQ(c.steps, 300'000);
+  EXPECT_EQ(c.eval_every, 3'000);
+  auto s = sets_of(c);
+  EXPECT_EQ(s["train.learning_starts"], "1000");
+  EXPECT_EQ(s["susacer.te"], "10000");
+  EXPECT_EQ(s["susacer.e0"], "2");  // not a scale key
+  EXPECT_EQ(p.cells[4].name, "Hopper-d10-susacer-e0_2-te_3e4-s0");
+  EXPECT_EQ(p.cells[4].steps, 3'000'000);
+  EXPECT_EQ(p.cells[4].eval_every, 30'000);
+  // Tiny scales never reach zero.
+  const Plan tiny =
+      parse_plan("{algos: [a], envs: [E], seeds: 1, budget: {steps: 10, eval_every: 5}}", "x", 1e-6);
+  EXPECT_EQ(tiny.cells[0].steps, 1);
+  EXPECT_EQ(tiny.cells[0].eval_every, 1);
+}
+
+TEST(Plan, VariantsRestrictedToAlgos) {
+  const Plan p = parse_plan(R"(
+algos: [susacer, sac]
+envs: [Ant]
+seeds: 2
+budget: {steps: 1000, eval_every: 100}
+variants:
+  - {name: fast, set: {susacer.e0: 2}}
+  - {name: slow, set: {susacer.e0: 8}}
+variant_algos: [susacer]
+)",
+                            "v.yaml");
+  ASSERT_EQ(p.cells.size(), 2u * (2 + 1));
+  EXPECT_EQ(p.cells[0].name, "Ant-d1-susacer-fast-s0");
+  EXPECT_EQ(p.cells[1].name, "Ant-d1-susacer-slow-s0");
+  EXPECT_EQ(p.cells[2].name, "Ant-d1-sac-s0");
+  EXPECT_TRUE(p.cells[2].sets.empty());
+  EXPECT_EQ(p.name, "grid");
+}
+
+TEST(Plan, BadPlansNameTheField) {
+  auto msg = [](const std::string& text) {
+    try {
+      parse_plan(text, "bad.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg("algos: [a]\nenvs: [b]\nseeds: 1\n").find("budget"), std::string::npos);
+  EXPECT_NE(
+      msg("{algos: [a], envs: [b], seeds: 1, budget: {steps: -5, eval_every: 1}}").find("budget.steps = -5"),
+      std::string::npos);
+  EXPECT_NE(
+      msg("{algos: [a], envs: [b], seeds: 1, budget: {steps: 5, eval_every: 1}, sede: 3}").find("'sede'"),
+      std::string::npos);
+  EXPECT_NE(
+      msg("{algos: [a], envs: [b], seeds: 1, budget: {steps: 5, eval_every: 1, evl: 2}}").find("budget.evl"),
+      std::string::npos);
+  EXPECT_NE(msg("algos: [a\n").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(msg("{algos: [a], envs: [b], seeds: 1, budget: {steps: 5, eval_every: 1}, "
+                "overrides: [{when: {sigma: 1}, set: {a.b: 1}}]}")
+                .find("when.sigma"),
+            std::string::npos);
+  EXPECT_NE(msg("{algos: [a], envs: [b], seeds: 1, budget: {steps: 5, eval_every: 1}, "
+                "variants: [{name: x}, {name: x}]}")
+                .find("both named"),
+            std::string::npos);
+  EXPECT_THROW(load_plan("/nonexistent/plan.yaml"), UsageError);
+  EXPECT_THROW(parse_plan(kPlan, "t.yaml", 0.0), ConfigError);
+}
+
+TEST(Plan, ShippedPlansHaveThePapersBudgets) {
+  const std::string dir = source_dir() + "/plans/";
+  const Plan tnnls = load_plan(dir + "tnnls.yaml");
+  EXPECT_EQ(tnnls.cells.size(), 5u * 4 * 3 * 5);
+  std::map<int, int64_t> steps_by_d;
+  for (const auto& c : tnnls.cells) {
+    steps_by_d[c.time_divisor] = c.steps;
+    EXPECT_EQ(c.eval_every, 30000 * c.time_divisor) << c.name;
+    EXPECT_EQ(c.eval_episodes, 5);
+  }
+  EXPECT_EQ(steps_by_d[1], 3'000'000);
+  EXPECT_EQ(steps_by_d[3], 9'000'000);
+  EXPECT_EQ(steps_by_d[10], 30'000'000);
+
+  const Plan abl = load_plan(dir + "susacer_ablation.yaml");
+  EXPECT_EQ(abl.cells.size(), 4u * 9 * 5);
+  std::set<std::pair<std::string, std::string>> grid;
+  for (const auto& c : abl.cells) {
+    auto s = sets_of(c);
+    grid.insert({s["susacer.e0"], s["susacer.te"]});
+  }
+  EXPECT_EQ(grid.size(), 9u);
+  EXPECT_TRUE(grid.count({"8", "3e5"}));
+
+  const Plan cmp = load_plan(dir + "susacer_comparison.yaml");
+  EXPECT_EQ(cmp.cells.size(), 4u * 4 * 5);
+  for (const auto& c : cmp.cells) {
+    auto s = sets_of(c);
+    if (c.algo == "susacer" && c.env == "Hopper") {
+      EXPECT_EQ(s["susacer.e0"], "2");
+      EXPECT_EQ(s["susacer.te"], "3e5");
+    }
+    if (c.algo != "susacer") {
+      EXPECT_FALSE(s.count("susacer.e0")) << c.name;
+    }
+  }
+  const Plan smoke = load_plan(dir + "smoke.yaml");
+  EXPECT_EQ(smoke.cells.size(), 4u);
+  for (const auto& c : smoke.cells) EXPECT_LE(c.steps, 5000);
+}
+
+}  // namespace
+}  // namespace finerl
