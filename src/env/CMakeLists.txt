@@ -2,3 +2,19 @@
 file(GLOB FINERL_ENV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/classic/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/*.cpp)
 finerl_library(finerl_env ALIAS env SOURCES ${FINERL_ENV_SOURCES} DEPS finerl_core mujoco::mujoco)
+
+# Offscreen rendering (MuJoCo resolves GL at run time; we create the OSMesa context) and PNG compression. Linked by
+# absolute path so that find_package(finerl) consumers need no extra imported targets.
+find_library(OSMESA_LIB OSMesa)
+if(OSMESA_LIB)
+  target_compile_definitions(finerl_env PRIVATE FINERL_HAVE_OSMESA)
+  target_link_libraries(finerl_env PRIVATE ${OSMESA_LIB})
+else()
+  message(STATUS "OSMesa not found: MuJoCo envs will not render (install libosmesa6-dev)")
+endif()
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  target_compile_definitions(finerl_env PRIVATE FINERL_HAVE_ZLIB)
+  target_include_directories(finerl_env PRIVATE ${ZLIB_INCLUDE_DIRS})
+  target_link_libraries(finerl_env PRIVATE ${ZLIB_LIBRARIES})
+endif()
