@@ -3,5 +3,9 @@ file(GLOB FINERL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ben
 foreach(src ${FINERL_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE finerl_train finerl_algo finerl_nn benchmark::benchmark)
+  if(name STREQUAL "bench_replay")  # torch-free: links only its own layer, so it builds without LibTorch
+    target_link_libraries(${name} PRIVATE finerl_replay benchmark::benchmark)
+  else()
+    target_link_libraries(${name} PRIVATE finerl_train finerl_algo finerl_nn benchmark::benchmark)
+  endif()
 endforeach()

@@ -118,8 +118,10 @@ void ReplayBuffer::sample_windows(const WindowRequest& req, Rng& rng, WindowBatc
     float* a = &out.action[b * N * uz(ad)];
     float* be = out.behaviour.data() + b * N * uz(bd);
     bool ended = false;
+    const int64_t s0 = slot(j);
     while (L < limit && !ended) {
-      const size_t s = uz(slot(j + L));
+      const int64_t sl = s0 + L;  // ring slot of j + L without a division per step
+      const size_t s = uz(sl < spec_.capacity ? sl : sl - spec_.capacity);
       const size_t k = uz(L);
       copy_row(o + k * uz(od), &st_.obs[s * uz(od)], od);
       copy_row(a + k * uz(ad), &st_.action[s * uz(ad)], ad);
