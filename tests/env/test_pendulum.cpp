@@ -262,5 +262,28 @@ TEST(Pendulum, ErrorsNameTheEnvAndTheBadValue) {
   EXPECT_THROW(Pendulum(0), ConfigError);
 }
 
+TEST(Pendulum, RendersTheRodWhereTheAngleSays) {
+  Pendulum env;
+  Frame f;
+  const auto pixel = [&](int x, int y) {
+    const size_t i = (static_cast<size_t>(y) * f.width + x) * 3;
+    return std::vector<int>{f.rgb[i], f.rgb[i + 1], f.rgb[i + 2]};
+  };
+  const std::vector<int> white{255, 255, 255}, rod{204, 77, 77};
+  env.set_state(std::vector<double>{0.0, 0.0});  // upright
+  ASSERT_TRUE(env.render(200, 100, f));
+  EXPECT_EQ(f.width, 200);
+  EXPECT_EQ(f.height, 100);
+  EXPECT_EQ(f.rgb.size(), 200u * 100u * 3u);
+  EXPECT_EQ(pixel(100, 20), rod);    // above the pivot
+  EXPECT_EQ(pixel(100, 80), white);  // below it
+  EXPECT_EQ(pixel(0, 0), white);
+  env.set_state(std::vector<double>{std::numbers::pi / 2, 0.0});  // counter-clockwise: pointing left
+  env.render(200, 100, f);
+  EXPECT_EQ(pixel(70, 50), rod);
+  EXPECT_EQ(pixel(130, 50), white);
+  EXPECT_THROW(env.render(0, 10, f), UsageError);
+}
+
 }  // namespace
 }  // namespace finerl

@@ -77,6 +77,43 @@ void Pendulum::set_state(std::span<const double> state) {
   write_obs();
 }
 
+bool Pendulum::render(int width, int height, Frame& out) {
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
+    throw UsageError("Pendulum: render size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " must be within 1..8192 on each side");
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(static_cast<size_t>(width) * height * 3, 255);
+  // Pixel coordinates, y down; the rod points up at theta = 0 (Gymnasium draws it at theta + pi/2).
+  const double scale = std::min(width, height) / 2.2;  // pixels per metre; the rod spans 1 m
+  const double cx = width / 2.0, cy = height / 2.0;
+  const double tx = cx + scale * kLength * std::cos(theta_ + std::numbers::pi / 2);
+  const double ty = cy - scale * kLength * std::sin(theta_ + std::numbers::pi / 2);
+  const double half_width = 0.1 * scale, pivot_radius = 0.05 * scale;
+  const double dx = tx - cx, dy = ty - cy, len2 = dx * dx + dy * dy;
+  const auto blend = [&](size_t i, double coverage, const uint8_t rgb[3]) {
+    for (int c = 0; c < 3; ++c)
+      out.rgb[i + c] =
+          static_cast<uint8_t>(std::lround(out.rgb[i + c] + coverage * (rgb[c] - out.rgb[i + c])));
+  };
+  constexpr uint8_t kRod[3] = {204, 77, 77}, kPivot[3] = {0, 0, 0};
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double px = x + 0.5, py = y + 0.5;
+      // Distance to the rod segment; one pixel of linear falloff for anti-aliasing.
+      const double t = std::clamp(((px - cx) * dx + (py - cy) * dy) / len2, 0.0, 1.0);
+      const double d_rod = std::hypot(px - cx - t * dx, py - cy - t * dy);
+      const double d_pivot = std::hypot(px - cx, py - cy);
+      const size_t i = (static_cast<size_t>(y) * width + x) * 3;
+      const double c_rod = std::clamp(half_width + 0.5 - d_rod, 0.0, 1.0);
+      if (c_rod > 0) blend(i, c_rod, kRod);
+      const double c_pivot = std::clamp(pivot_radius + 0.5 - d_pivot, 0.0, 1.0);
+      if (c_pivot > 0) blend(i, c_pivot, kPivot);
+    }
+  }
+  return true;
+}
+
 void Pendulum::write_obs() {
   obs_[0] = static_cast<float>(std::cos(theta_));
   obs_[1] = static_cast<float>(std::sin(theta_));

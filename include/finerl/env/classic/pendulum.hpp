@@ -33,6 +33,9 @@ class Pendulum final : public Env {
   // (theta, theta_dot)
   std::vector<double> get_state() const override { return {theta_, theta_dot_}; }
   void set_state(std::span<const double> state) override;
+  // Software-rasterised frame as Gymnasium draws it: white background, red rod from the pivot (up at theta =
+  // 0, counter-clockwise for positive theta), black pivot. Needs no GL.
+  bool render(int width, int height, Frame& out) override;
 
  private:
   void write_obs();
