@@ -1,0 +1,60 @@
+// finerl report --runs DIR... --out REPORT_DIR: curves (PNG), final/AULC tables (Markdown, CSV), report.md.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "finerl/core/error.hpp"
+#include "finerl/train/report.hpp"
+
+namespace finerl::cli {
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> runs;
+  std::string out, python, title = "finerl report";
+  bool no_plots = false;
+};
+
+int run(const ReportArgs& a) {
+  const auto dirs = find_runs(a.runs);
+  if (dirs.empty())
+    throw UsageError("--runs: no run folders (config.yaml + metrics.csv) found below the given paths");
+  std::vector<RunData> runs;
+  for (const auto& d : dirs) {
+    try {
+      runs.push_back(load_run(d));
+    } catch (const IoError& e) {
+      std::fprintf(stderr, "finerl report: skipping %s\n", e.what());
+    }
+  }
+  if (runs.empty())
+    throw UsageError("--runs: none of the " + std::to_string(dirs.size()) + " run folders could be read");
+  const auto groups = analyse_runs(runs);
+  ReportOptions opt;
+  opt.out_dir = a.out;
+  opt.plots = !a.no_plots;
+  opt.python = a.python;
+  opt.title = a.title;
+  const ReportFiles files = write_report(groups, opt);
+  std::printf("report: %zu runs, %zu groups -> %s/report.md (%zu figures)\n", runs.size(), groups.size(),
+              a.out.c_str(), files.pngs.size());
+  if (!files.plot_error.empty())
+    std::fprintf(stderr, "finerl report: warning: %s\n", files.plot_error.c_str());
+  return 0;
+}
+
+const CommandRegistrar reg{
+    {"report", "Learning curves (PNG) and final/AULC tables (Markdown, CSV) of runs", 50, [](CLI::App& sub) {
+       auto a = std::make_shared<ReportArgs>();
+       sub.add_option("--runs", a->runs, "Run folders or folders containing them")
+           ->required()
+           ->expected(1, -1);
+       sub.add_option("--out", a->out, "Report folder (created)")->required();
+       sub.add_option("--title", a->title, "Title of report.md");
+       sub.add_option("--python", a->python, "Python with matplotlib (default /usr/bin/python3)");
+       sub.add_flag("--no-plots", a->no_plots, "Write tables and curves.json only");
+       return std::function<int()>([a] { return run(*a); });
+     }}};
+
+}  // namespace
+}  // namespace finerl::cli

@@ -1,0 +1,277 @@
+// Report data: load run folders, group them, resample and aggregate (definitions in report.hpp).
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "finerl/core/config.hpp"
+#include "finerl/core/error.hpp"
+#include "finerl/train/report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace finerl {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r' && c != '"') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+double to_double(const std::string& s) {
+  if (s.empty()) return kNaN;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() ? kNaN : v;
+}
+
+// Keys that do not define an experiment: they may differ between the seeds of one group.
+bool bookkeeping_key(const std::string& key) {
+  const std::string last = key.substr(key.rfind('.') + 1);
+  static const std::set<std::string> names{
+      "seed",  "out",  "out_dir",   "dir",      "run_dir",          "threads", "resume",
+      "force", "name", "log_every", "progress", "checkpoint_every", "tag"};
+  return names.count(last) > 0 || last.find("seed") != std::string::npos;
+}
+
+std::string config_value(const RunData& r, const std::string& key, const std::string& file) {
+  auto it = r.config.find(key);
+  if (it == r.config.end()) throw IoError(file + ": the resolved config has no " + key);
+  return it->second;
+}
+
+double most_common_interval(const std::vector<std::vector<double>>& step_lists) {
+  std::map<double, int> count;
+  for (const auto& s : step_lists)
+    for (size_t i = 1; i < s.size(); ++i)
+      if (s[i] > s[i - 1]) ++count[s[i] - s[i - 1]];
+  double best = 0.0;
+  int best_n = 0;
+  for (const auto& [d, n] : count)
+    if (n > best_n) best = d, best_n = n;  // ties: the smaller interval
+  return best;
+}
+
+}  // namespace
+
+std::vector<double> RunData::column(const std::string& name) const {
+  std::vector<double> out(rows.size(), kNaN);
+  auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end()) return out;
+  const auto j = static_cast<size_t>(it - columns.begin());
+  for (size_t i = 0; i < rows.size(); ++i) out[i] = j < rows[i].size() ? rows[i][j] : kNaN;
+  return out;
+}
+
+RunData load_run(const std::string& dir) {
+  RunData r;
+  r.dir = dir;
+  const std::string cfg_path = (fs::path(dir) / "config.yaml").string();
+  if (!fs::exists(cfg_path)) throw IoError(dir + ": no config.yaml (not a run folder)");
+  try {
+    const Config cfg = Config::from_yaml_file(cfg_path);
+    for (const auto& k : cfg.keys()) r.config[k] = cfg.raw(k);
+  } catch (const Error& e) {
+    throw IoError(cfg_path + ": " + e.what());
+  }
+  r.algo = config_value(r, "run.algo", cfg_path);
+  r.env = config_value(r, "run.env", cfg_path);
+  r.time_divisor = static_cast<int>(to_double(config_value(r, "env.time_divisor", cfg_path)));
+  r.seed = static_cast<int64_t>(to_double(config_value(r, "run.seed", cfg_path)));
+
+  const std::string csv_path = (fs::path(dir) / "metrics.csv").string();
+  std::ifstream in(csv_path);
+  if (!in) throw IoError(dir + ": cannot read metrics.csv");
+  std::string line;
+  if (!std::getline(in, line)) throw IoError(csv_path + ": empty file (no header)");
+  r.columns = split_csv(line);
+  if (std::find(r.columns.begin(), r.columns.end(), "env_step") == r.columns.end() ||
+      std::find(r.columns.begin(), r.columns.end(), "eval_return_mean") == r.columns.end())
+    throw IoError(csv_path + ": header lacks env_step or eval_return_mean");
+  while (std::getline(in, line)) {
+    if (line.empty() || line == "\r") continue;
+    const auto cells = split_csv(line);
+    if (cells.size() != r.columns.size()) break;  // a torn last line of a run that is still writing
+    std::vector<double> row;
+    for (const auto& c : cells) row.push_back(to_double(c));
+    r.rows.push_back(std::move(row));
+  }
+  std::ifstream st(fs::path(dir) / "status.json");
+  if (st) {
+    try {
+      r.state = nlohmann::json::parse(st).value("state", "");
+    } catch (const nlohmann::json::exception&) {
+      r.state.clear();
+    }
+  }
+  return r;
+}
+
+std::vector<std::string> find_runs(const std::vector<std::string>& roots) {
+  std::set<std::string> found;
+  auto is_run = [](const fs::path& p) {
+    return fs::exists(p / "config.yaml") && fs::exists(p / "metrics.csv");
+  };
+  for (const auto& root : roots) {
+    if (!fs::is_directory(root)) throw IoError("--runs " + root + ": not a directory");
+    if (is_run(root)) {
+      found.insert(fs::path(root).lexically_normal().string());
+      continue;
+    }
+    for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied);
+         it != fs::recursive_directory_iterator(); ++it) {
+      if (!it->is_directory()) continue;
+      if (is_run(it->path())) {
+        found.insert(it->path().lexically_normal().string());
+        it.disable_recursion_pending();  // a run's checkpoints/ holds no further runs
+      }
+    }
+  }
+  return {found.begin(), found.end()};
+}
+
+std::vector<double> resample(const std::vector<double>& steps, const std::vector<double>& values,
+                             double delta, size_t n_points) {
+  std::vector<double> out(n_points, kNaN);
+  for (size_t i = 0; i < steps.size() && i < values.size(); ++i) {
+    if (!std::isfinite(steps[i]) || steps[i] < 0) continue;
+    const double k = delta > 0 ? std::ceil(steps[i] / delta - 1e-9) : 0.0;
+    if (k >= static_cast<double>(n_points)) continue;
+    out[static_cast<size_t>(k)] = values[i];  // rows are in step order: the last one in the bucket wins
+  }
+  return out;
+}
+
+double aulc(const std::vector<double>& c) {
+  double sum = 0.0;
+  int n = 0;
+  for (size_t k = 0; k + 1 < c.size(); ++k)
+    if (std::isfinite(c[k]) && std::isfinite(c[k + 1])) sum += 0.5 * (c[k] + c[k + 1]), ++n;
+  if (n > 0) return sum / n;
+  for (double v : c)
+    if (std::isfinite(v)) return v;  // a single evaluation: its value
+  return kNaN;
+}
+
+Stat stat_of(const std::vector<double>& xs) {
+  Stat s;
+  double sum = 0.0;
+  for (double x : xs)
+    if (std::isfinite(x)) sum += x, ++s.n;
+  if (s.n == 0) return {kNaN, kNaN, 0};
+  s.mean = sum / s.n;
+  double sq = 0.0;
+  for (double x : xs)
+    if (std::isfinite(x)) sq += (x - s.mean) * (x - s.mean);
+  s.std = std::sqrt(sq / s.n);
+  return s;
+}
+
+std::string GroupResult::label() const {
+  return variant.empty() ? algo : algo + " (" + variant + ")";
+}
+std::string GroupResult::task() const {
+  return env + "-d" + std::to_string(time_divisor);
+}
+
+std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
+  // Buckets by (env, d, algo); inside, the differing non-bookkeeping keys form the variant.
+  std::map<std::tuple<std::string, int, std::string>, std::vector<const RunData*>> buckets;
+  for (const auto& r : runs) buckets[{r.env, r.time_divisor, r.algo}].push_back(&r);
+  std::vector<GroupResult> out;
+  for (const auto& [key, members] : buckets) {
+    std::set<std::string> all_keys, differing;
+    for (const auto* r : members)
+      for (const auto& [k, v] : r->config) all_keys.insert(k);
+    for (const auto& k : all_keys) {
+      if (bookkeeping_key(k)) continue;
+      const auto first = members.front()->config.find(k);
+      for (const auto* r : members) {
+        const auto it = r->config.find(k);
+        const bool same = (it == r->config.end()) == (first == members.front()->config.end()) &&
+                          (it == r->config.end() || it->second == first->second);
+        if (!same) differing.insert(k);
+      }
+    }
+    std::map<std::string, std::vector<const RunData*>> by_variant;
+    const std::string algo_prefix = std::get<2>(key) + ".";
+    for (const auto* r : members) {
+      std::string v;
+      for (const auto& k : differing) {
+        const auto it = r->config.find(k);
+        const std::string name = k.rfind(algo_prefix, 0) == 0 ? k.substr(algo_prefix.size()) : k;
+        v += (v.empty() ? "" : ", ") + name + "=" + (it == r->config.end() ? "-" : it->second);
+      }
+      by_variant[v].push_back(r);
+    }
+    for (const auto& [variant, rs] : by_variant) {
+      GroupResult g;
+      g.env = std::get<0>(key);
+      g.time_divisor = std::get<1>(key);
+      g.algo = std::get<2>(key);
+      g.variant = variant;
+      std::vector<std::vector<double>> step_lists;
+      double last = 0.0;
+      g.dt = kNaN;
+      for (const auto* r : rs) {
+        g.run_dirs.push_back(r->dir);
+        g.finished += r->state == "finished";
+        step_lists.push_back(r->column("env_step"));
+        for (double s : step_lists.back())
+          if (std::isfinite(s)) last = std::max(last, s);
+        const auto phys = r->column("physical_time");
+        for (size_t i = 0; i < phys.size() && !std::isfinite(g.dt); ++i)
+          if (step_lists.back()[i] > 0 && std::isfinite(phys[i])) g.dt = phys[i] / step_lists.back()[i];
+      }
+      g.delta = most_common_interval(step_lists);
+      const size_t n_points = g.delta > 0 ? static_cast<size_t>(std::ceil(last / g.delta - 1e-9)) + 1 : 1;
+      for (size_t k = 0; k < n_points; ++k) g.steps.push_back(static_cast<double>(k) * g.delta);
+      std::vector<std::vector<double>> curves;
+      std::vector<double> finals, aulcs, smooth, hf, success;
+      for (const auto* r : rs) {
+        const auto steps = r->column("env_step");
+        curves.push_back(resample(steps, r->column("eval_return_mean"), g.delta, n_points));
+        aulcs.push_back(aulc(curves.back()));
+        finals.push_back(curves.back().back());
+        smooth.push_back(resample(steps, r->column("action_smoothness"), g.delta, n_points).back());
+        hf.push_back(resample(steps, r->column("action_hf_share"), g.delta, n_points).back());
+        success.push_back(resample(steps, r->column("eval_success_rate"), g.delta, n_points).back());
+      }
+      for (size_t k = 0; k < n_points; ++k) {
+        std::vector<double> at;
+        for (const auto& c : curves) at.push_back(c[k]);
+        const Stat s = stat_of(at);
+        g.curve_mean.push_back(s.mean);
+        g.curve_std.push_back(s.std);
+        g.curve_n.push_back(s.n);
+      }
+      g.final_return = stat_of(finals);
+      g.aulc = stat_of(aulcs);
+      g.smoothness = stat_of(smooth);
+      g.hf_share = stat_of(hf);
+      g.success = stat_of(success);
+      out.push_back(std::move(g));
+    }
+  }
+  return out;
+}
+
+}  // namespace finerl

@@ -1,0 +1,335 @@
+// Report output: Markdown and CSV tables, curves.json + plot.py (run with python3-matplotlib), report.md.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "finerl/core/error.hpp"
+#include "finerl/train/plan.hpp"
+#include "finerl/train/report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace finerl {
+namespace {
+
+std::string fmt_num(double v, const char* f) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// "12.3 ± 4.5"; "–" when no run has the value.
+std::string fmt_stat(const Stat& s, const char* f) {
+  if (s.n == 0) return "–";
+  return fmt_num(s.mean, f) + " ± " + fmt_num(s.std, f);
+}
+
+// CSV number: full precision, empty when missing.
+std::string csv_num(double v) {
+  if (!std::isfinite(v)) return "";
+  return fmt_num(v, "%.10g");
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw IoError("report: cannot write " + p.string());
+  out << text;
+  if (!out) throw IoError("report: write to " + p.string() + " failed");
+}
+
+struct Metric {
+  const char* header;
+  std::function<Stat(const GroupResult&)> get;
+  const char* fmt;
+  bool higher_is_better;
+};
+
+const std::vector<Metric>& metrics() {
+  static const std::vector<Metric> m{
+      {"Final return", [](const GroupResult& g) { return g.final_return; }, "%.1f", true},
+      {"AULC", [](const GroupResult& g) { return g.aulc; }, "%.1f", true},
+      {"mean ‖Δa‖²", [](const GroupResult& g) { return g.smoothness; }, "%.4f", false},
+      {"HF energy share", [](const GroupResult& g) { return g.hf_share; }, "%.3f", false},
+      {"Success rate", [](const GroupResult& g) { return g.success; }, "%.2f", true},
+  };
+  return m;
+}
+
+// Best mean among the given stats (NaN if none has data).
+double best_of(const std::vector<Stat>& stats, bool higher) {
+  double best = std::nan("");
+  for (const auto& s : stats)
+    if (s.n > 0 && (std::isnan(best) || (higher ? s.mean > best : s.mean < best))) best = s.mean;
+  return best;
+}
+
+std::string cell(const Stat& s, const char* f, double best) {
+  const std::string t = fmt_stat(s, f);
+  return (s.n > 0 && s.mean == best) ? "**" + t + "**" : t;
+}
+
+std::string md_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// Rows = group labels, columns = tasks; one metric.
+std::string matrix_md(const std::vector<GroupResult>& gs, const std::vector<std::string>& tasks,
+                      const std::vector<std::string>& labels, const Metric& m) {
+  std::map<std::pair<std::string, std::string>, const GroupResult*> at;
+  for (const auto& g : gs) at[{g.label(), g.task()}] = &g;
+  std::string md = "| Algorithm |";
+  for (const auto& t : tasks) md += " " + t + " |";
+  md += "\n|---|";
+  for (size_t i = 0; i < tasks.size(); ++i) md += "---|";
+  md += "\n";
+  std::map<std::string, double> best;
+  for (const auto& t : tasks) {
+    std::vector<Stat> col;
+    for (const auto& l : labels)
+      if (at.count({l, t})) col.push_back(m.get(*at[{l, t}]));
+    best[t] = best_of(col, m.higher_is_better);
+  }
+  for (const auto& l : labels) {
+    md += "| " + md_escape(l) + " |";
+    for (const auto& t : tasks) {
+      md += ' ';
+      if (at.count({l, t})) md += cell(m.get(*at[{l, t}]), m.fmt, best[t]);
+      md += " |";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+std::string matrix_csv(const std::vector<GroupResult>& gs, const std::vector<std::string>& tasks,
+                       const std::vector<std::string>& labels, const Metric& m) {
+  std::map<std::pair<std::string, std::string>, const GroupResult*> at;
+  for (const auto& g : gs) at[{g.label(), g.task()}] = &g;
+  std::string csv = "algorithm";
+  for (const auto& t : tasks) csv += "," + t + "_mean," + t + "_std," + t + "_n";
+  csv += "\n";
+  for (const auto& l : labels) {
+    csv += "\"" + l + "\"";
+    for (const auto& t : tasks) {
+      if (!at.count({l, t})) {
+        csv += ",,,0";
+        continue;
+      }
+      const Stat s = m.get(*at[{l, t}]);
+      for (const std::string& v : {csv_num(s.mean), csv_num(s.std), std::to_string(s.n)}) {
+        csv += ',';
+        csv += v;
+      }
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+std::string task_md(const std::vector<const GroupResult*>& gs) {
+  std::string md = "| Algorithm |";
+  for (const auto& m : metrics()) md += std::string(" ") + m.header + " |";
+  md += " Runs (finished) | Final step |\n|---|";
+  for (size_t i = 0; i < metrics().size(); ++i) md += "---|";
+  md += "---|---|\n";
+  std::vector<double> best;
+  for (const auto& m : metrics()) {
+    std::vector<Stat> col;
+    for (const auto* g : gs) col.push_back(m.get(*g));
+    best.push_back(best_of(col, m.higher_is_better));
+  }
+  for (const auto* g : gs) {
+    md += "| " + md_escape(g->label()) + " |";
+    for (size_t i = 0; i < metrics().size(); ++i) {
+      md += ' ';
+      md += cell(metrics()[i].get(*g), metrics()[i].fmt, best[i]);
+      md += " |";
+    }
+    md += " " + std::to_string(g->run_dirs.size()) + " (" + std::to_string(g->finished) + ") | " +
+          fmt_num(g->steps.empty() ? 0.0 : g->steps.back(), "%.0f") + " |\n";
+  }
+  return md;
+}
+
+std::string results_csv(const std::vector<GroupResult>& gs) {
+  std::string csv =
+      "env,time_divisor,algo,variant,runs,finished,final_step,final_mean,final_std,final_n,aulc_mean,aulc_"
+      "std,"
+      "smoothness_mean,smoothness_std,hf_share_mean,hf_share_std,success_mean,success_std\n";
+  for (const auto& g : gs) {
+    csv += g.env + "," + std::to_string(g.time_divisor) + "," + g.algo + ",\"" + g.variant + "\"," +
+           std::to_string(g.run_dirs.size()) + "," + std::to_string(g.finished) + "," +
+           csv_num(g.steps.empty() ? 0.0 : g.steps.back()) + "," + csv_num(g.final_return.mean) + "," +
+           csv_num(g.final_return.std) + "," + std::to_string(g.final_return.n) + "," + csv_num(g.aulc.mean) +
+           "," + csv_num(g.aulc.std) + "," + csv_num(g.smoothness.mean) + "," + csv_num(g.smoothness.std) +
+           "," + csv_num(g.hf_share.mean) + "," + csv_num(g.hf_share.std) + "," + csv_num(g.success.mean) +
+           "," + csv_num(g.success.std) + "\n";
+  }
+  return csv;
+}
+
+nlohmann::json curve_json(const GroupResult& g, const std::string& label) {
+  nlohmann::json j;
+  j["label"] = label;
+  j["runs"] = g.run_dirs.size();
+  auto nums = [](const std::vector<double>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+    return a;
+  };
+  std::vector<double> secs;
+  for (double s : g.steps) secs.push_back(s * g.dt);
+  j["steps"] = nums(g.steps);
+  j["seconds"] = nums(secs);
+  j["mean"] = nums(g.curve_mean);
+  j["std"] = nums(g.curve_std);
+  j["n"] = g.curve_n;
+  return j;
+}
+
+std::string default_python() {
+  if (fs::exists("/usr/bin/python3")) return "/usr/bin/python3";
+  return "python3";
+}
+
+std::string read_tail(const fs::path& p, size_t max_chars) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  return s.size() > max_chars ? s.substr(s.size() - max_chars) : s;
+}
+
+}  // namespace
+
+ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOptions& opt) {
+  const fs::path out = opt.out_dir;
+  std::error_code ec;
+  fs::create_directories(out / "tables", ec);
+  if (!ec) fs::create_directories(out / "curves", ec);
+  if (ec) throw IoError("report: cannot create " + out.string() + ": " + ec.message());
+
+  std::vector<std::string> tasks, labels;
+  std::set<std::string> seen_t, seen_l;
+  std::map<std::string, std::vector<const GroupResult*>> by_task;
+  std::map<std::string, std::set<int>> divisors_of_env;
+  size_t n_runs = 0;
+  for (const auto& g : groups) {  // groups are sorted by (env, d, algo, variant)
+    if (seen_t.insert(g.task()).second) tasks.push_back(g.task());
+    by_task[g.task()].push_back(&g);
+    divisors_of_env[g.env].insert(g.time_divisor);
+    n_runs += g.run_dirs.size();
+  }
+  for (const auto& g : groups) seen_l.insert(g.label());
+  labels.assign(seen_l.begin(), seen_l.end());
+
+  const Metric& final_m = metrics()[0];
+  const Metric& aulc_m = metrics()[1];
+  write_file(out / "tables" / "final.md", matrix_md(groups, tasks, labels, final_m));
+  write_file(out / "tables" / "aulc.md", matrix_md(groups, tasks, labels, aulc_m));
+  write_file(out / "tables" / "final.csv", matrix_csv(groups, tasks, labels, final_m));
+  write_file(out / "tables" / "aulc.csv", matrix_csv(groups, tasks, labels, aulc_m));
+  write_file(out / "results.csv", results_csv(groups));
+  for (const auto& [t, gs] : by_task) write_file(out / "tables" / (t + ".md"), task_md(gs));
+
+  // Curves: one figure per task, one per env with several divisors (physical time axis).
+  nlohmann::json cj;
+  cj["tasks"] = nlohmann::json::array();
+  cj["envs"] = nlohmann::json::array();
+  for (const auto& t : tasks) {
+    nlohmann::json tj;
+    const auto& gs = by_task[t];
+    tj["title"] = gs.front()->env + ", time divisor d = " + std::to_string(gs.front()->time_divisor) +
+                  " (mean ± 1 std over seeds)";
+    tj["file"] = "curves/" + t + ".png";
+    tj["groups"] = nlohmann::json::array();
+    for (const auto* g : gs) tj["groups"].push_back(curve_json(*g, g->label()));
+    cj["tasks"].push_back(tj);
+  }
+  std::vector<std::string> env_figs;
+  for (const auto& [env, ds] : divisors_of_env) {
+    if (ds.size() < 2) continue;
+    nlohmann::json ej;
+    ej["title"] = env + ": all time divisors over physical time (mean ± 1 std)";
+    ej["file"] = "curves/" + env + "-all-d.png";
+    ej["groups"] = nlohmann::json::array();
+    for (const auto& g : groups)
+      if (g.env == env)
+        ej["groups"].push_back(curve_json(g, g.label() + " d=" + std::to_string(g.time_divisor)));
+    cj["envs"].push_back(ej);
+    env_figs.push_back(env);
+  }
+  write_file(out / "curves.json", cj.dump(1) + "\n");
+  write_file(out / "plot.py", report_plot_script());
+
+  ReportFiles files;
+  if (opt.plots && !groups.empty()) {
+    for (const auto& t : tasks) fs::remove(out / "curves" / (t + ".png"), ec);
+    const std::string py = opt.python.empty() ? default_python() : opt.python;
+    const std::string cmd = shell_quote(py) + " " + shell_quote((out / "plot.py").string()) + " " +
+                            shell_quote((out / "curves.json").string()) + " > " +
+                            shell_quote((out / "plot.log").string()) + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0)
+      files.plot_error = "`" + py + " plot.py curves.json` failed (exit " + std::to_string(rc) +
+                         "; python3-matplotlib missing?): " + read_tail(out / "plot.log", 400);
+  } else if (!opt.plots) {
+    files.plot_error = "figures not drawn (--no-plots); run: python3 plot.py curves.json";
+  }
+  for (const auto& t : tasks)
+    if (fs::exists(out / "curves" / (t + ".png"))) files.pngs.push_back("curves/" + t + ".png");
+  for (const auto& e : env_figs)
+    if (fs::exists(out / "curves" / (e + "-all-d.png"))) files.pngs.push_back("curves/" + e + "-all-d.png");
+
+  // report.md
+  std::string md = "# " + opt.title + "\n\n";
+  md += std::to_string(n_runs) + " runs in " + std::to_string(groups.size()) + " groups over " +
+        std::to_string(tasks.size()) +
+        " tasks. Values are mean ± std (population std, ddof = 0) over seeds; **bold** = best in its column "
+        "(highest return, AULC and success rate; lowest action change and high-frequency share). Final "
+        "return = "
+        "the evaluation return at the last point of the common step grid; AULC = average of the trapezoids "
+        "(v_k + v_{k+1}) / 2 over the grid, i.e. the mean return over training (acer_family.md §7). "
+        "Smoothness columns: mean ‖a_t − a_{t−1}‖² and share of action spectral energy above the cutoff "
+        "frequency, at the final evaluation. Format: docs/report.md.\n\n";
+  if (!files.plot_error.empty()) md += "> Figures missing: " + files.plot_error + "\n\n";
+  md +=
+      "Files: [results.csv](results.csv) (every group, every statistic), [final.csv](tables/final.csv), "
+      "[aulc.csv](tables/aulc.csv), [curves.json](curves.json) + [plot.py](plot.py) (the figures' data and "
+      "script).\n\n";
+  md += "## Final return\n\n" + matrix_md(groups, tasks, labels, final_m) + "\n";
+  md += "## AULC (mean return over training)\n\n" + matrix_md(groups, tasks, labels, aulc_m) + "\n";
+  for (const auto& e : env_figs)
+    if (fs::exists(out / "curves" / (e + "-all-d.png")))
+      md += "## " + e + " over physical time\n\n![" + e + "](curves/" + e + "-all-d.png)\n\n";
+  for (const auto& t : tasks) {
+    const auto& gs = by_task[t];
+    md += "## " + t + "\n\n";
+    if (fs::exists(out / "curves" / (t + ".png"))) md += "![" + t + "](curves/" + t + ".png)\n\n";
+    md += "Grid: every " + fmt_num(gs.front()->delta, "%.0f") + " env steps";
+    if (std::isfinite(gs.front()->dt)) md += " (control period " + fmt_num(gs.front()->dt, "%.4g") + " s)";
+    md += ". Table: [tables/" + t + ".md](tables/" + t + ".md)\n\n" + task_md(gs) + "\n";
+    md += "<details><summary>runs</summary>\n\n";
+    for (const auto* g : gs) {
+      md += "- " + md_escape(g->label()) + ":";
+      for (const auto& d : g->run_dirs) md += " `" + d + "`";
+      md += "\n";
+    }
+    md += "\n</details>\n\n";
+  }
+  write_file(out / "report.md", md);
+  return files;
+}
+
+}  // namespace finerl
