@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/env/mujoco/tasks.hpp"
+#include "finerl/env/registry.hpp"
 
 namespace finerl::test {
 namespace {
@@ -319,8 +320,15 @@ TEST(MujocoTasks, SetStateRejectsForeignState) {
   hop->reset(0);
   EXPECT_THROW(hop->set_state(w->get_state()), EnvError);
   auto s = hop->get_state();
-  s.pop_back();
-  EXPECT_THROW(hop->set_state(s), EnvError);
+  auto t = s;
+  t.pop_back();
+  EXPECT_THROW(hop->set_state(t), EnvError);
+  t = s;
+  t[5] = NAN;
+  EXPECT_THROW(hop->set_state(t), EnvError);
+  t = s;
+  t[0] = 1.0;  // format tag
+  EXPECT_THROW(hop->set_state(t), EnvError);
 }
 
 TEST(MujocoTasks, NonFiniteOrMisSizedActionThrows) {
@@ -344,10 +352,11 @@ TEST(MujocoTasks, BlownUpSimulationEndsEpisodeWithFiniteObs) {
   for (const auto& task : all_tasks()) {
     SCOPED_TRACE(task.name);
     auto env = task.make({});
-    for (double bad : {1e12, static_cast<double>(NAN), static_cast<double>(INFINITY)}) {
+    // A position or velocity MuJoCo rejects (|x| > 1e10): MuJoCo warns and resets its data mid-step.
+    for (int index : {4 + 1, 4 + env->model()->nq + 1}) {
       env->reset(1);
       auto s = env->get_state();
-      s[4 + env->model()->nq + 1] = bad;  // a velocity MuJoCo rejects (|qvel| > 1e10 or not finite)
+      s[index] = 1e12;
       env->set_state(s);
       const auto r = env->step(std::vector<float>(env->spec().action.dim(), 0.5f));
       EXPECT_TRUE(r.unstable);
@@ -382,6 +391,34 @@ TEST(MujocoTasks, OptionValidation) {
   EXPECT_THROW(make_hopper({.time_divisor = -2}), ConfigError);
   EXPECT_EQ(make_hopper({.max_episode_steps = 0})->spec().max_episode_steps, 0);
   EXPECT_EQ(make_hopper({.time_divisor = 2, .max_episode_steps = 50})->spec().max_episode_steps, 50);
+}
+
+}  // namespace
+}  // namespace finerl::test
+
+namespace finerl::test {
+namespace {
+
+TEST(MujocoTasks, RegistryWrapsTheTasks) {
+  const auto names = list_envs();
+  for (const char* n : {"Ant", "HalfCheetah", "Hopper", "Walker2d"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  auto env = make_env("Hopper-v4", {.time_divisor = 2, .max_episode_steps = 5});
+  EXPECT_EQ(env->spec().id, "Hopper");
+  EXPECT_DOUBLE_EQ(env->spec().dt, 0.004);
+  EXPECT_EQ(env->spec().max_episode_steps, 5);
+  env->reset(0);
+  StepResult r;
+  for (int k = 0; k < 5; ++k) r = env->step(std::vector<float>(3, 0.0f));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(make_env("Walker2d")->spec().max_episode_steps, 1000);
+  EXPECT_EQ(make_env("Ant", {.time_divisor = 10})->spec().max_episode_steps, 10000);
+  auto hc = make_env("HalfCheetah");
+  hc->reset(0);
+  std::vector<float> a(6, 0.0f);
+  a[0] = NAN;
+  EXPECT_THROW(hc->step(a), EnvError);
 }
 
 }  // namespace

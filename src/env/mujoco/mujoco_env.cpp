@@ -8,6 +8,7 @@
 #include <string>
 
 #include "finerl/core/error.hpp"
+#include "finerl/env/wrappers.hpp"  // check_action, check_state
 #include "render.hpp"
 
 namespace finerl {
@@ -27,18 +28,6 @@ void install_mujoco_handlers() {
     if (mju_user_warning == nullptr) mju_user_warning = quiet_warning;
     if (mju_user_error == nullptr) mju_user_error = throwing_error;
   });
-}
-
-// Local finite check (no shared helper in the env layer yet): a NaN/inf action is a caller bug, not env
-// dynamics.
-void check_action(const std::string& id, std::span<const float> action, size_t dim) {
-  if (action.size() != dim)
-    throw EnvError(id + ": action has " + std::to_string(action.size()) + " values, expected " +
-                   std::to_string(dim));
-  for (size_t i = 0; i < dim; ++i)
-    if (!std::isfinite(action[i]))
-      throw EnvError(id + ": action[" + std::to_string(i) + "] = " + std::to_string(action[i]) +
-                     " is not finite (NaN/inf actions are rejected)");
 }
 
 bool all_finite(const mjtNum* x, int n) {
@@ -126,7 +115,7 @@ bool MujocoEnv::state_is_bad() const {
 }
 
 StepResult MujocoEnv::step(std::span<const float> action) {
-  check_action(spec_.id, action, ctrl_.size());
+  check_action(spec_, action);  // size and finiteness: a NaN/inf action is a caller bug
   for (size_t i = 0; i < ctrl_.size(); ++i) {
     // The env clips before applying (design.md §3); the wrappers hand the native box through unclipped.
     ctrl_[i] = std::clamp(static_cast<double>(action[i]), static_cast<double>(spec_.action.low[i]),
@@ -199,10 +188,11 @@ std::vector<double> MujocoEnv::get_state() const {
 
 void MujocoEnv::set_state(std::span<const double> s) {
   const size_t expected = 5 + m_->nq + 2 * m_->nv + m_->na;
-  if (s.size() != expected || s[0] != kStateTag || s[1] != m_->nq || s[2] != m_->nv || s[3] != m_->na)
-    throw EnvError(spec_.id + ": set_state got a state of " + std::to_string(s.size()) +
-                   " values that does not belong to this env (expected " + std::to_string(expected) +
-                   " values with nq " + std::to_string(m_->nq) + ", nv " + std::to_string(m_->nv) + ")");
+  check_state(spec_, s, expected);  // size and finiteness
+  if (s[0] != kStateTag || s[1] != m_->nq || s[2] != m_->nv || s[3] != m_->na)
+    throw EnvError(spec_.id + ": set_state got a state that does not belong to this env (expected tag " +
+                   std::to_string(kStateTag) + ", nq " + std::to_string(m_->nq) + ", nv " +
+                   std::to_string(m_->nv) + ", na " + std::to_string(m_->na) + ")");
   const double* p = s.data() + 4;
   mj_resetData(m_, d_);
   std::copy(p, p + m_->nq, d_->qpos);
