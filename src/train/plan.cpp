@@ -185,11 +185,18 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
       budget["eval_episodes"] ? positive_int(scalar(budget["eval_episodes"], source, "budget.eval_episodes"),
                                              source, "budget.eval_episodes")
                               : 0;
-  const int64_t base_ls =
-      budget["learning_starts"]
-          ? positive_int(scalar(budget["learning_starts"], source, "budget.learning_starts"), source,
-                         "budget.learning_starts")
-          : -1;
+  // learning_starts: one base value, or a map algo -> base value (algos not named keep their own default).
+  std::map<std::string, int64_t> ls_by_algo;
+  int64_t ls_all = -1;
+  if (const YAML::Node ls = budget["learning_starts"]) {
+    if (ls.IsMap()) {
+      for (const auto& kv : ls)
+        ls_by_algo[kv.first.Scalar()] = positive_int(scalar(kv.second, source, "budget.learning_starts"),
+                                                     source, "budget.learning_starts." + kv.first.Scalar());
+    } else {
+      ls_all = positive_int(scalar(ls, source, "budget.learning_starts"), source, "budget.learning_starts");
+    }
+  }
   // preset: one name for all algos ("{algo}" is replaced by the algo name) or a map algo -> preset name.
   std::map<std::string, std::string> preset_by_algo;
   std::string preset_all;
@@ -292,8 +299,9 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
             c.steps = scaled(base_steps * d, scale);
             c.eval_every = scaled(base_eval * d, scale);
             c.eval_episodes = eval_episodes;
+            const int64_t base_ls = ls_by_algo.count(algo) ? ls_by_algo.at(algo) : ls_all;
             if (base_ls >= 0)
-              c.sets.emplace_back("train.learning_starts", std::to_string(scaled(base_ls, scale)));
+              c.sets.emplace_back("train.learning_starts", std::to_string(scaled(base_ls * d, scale)));
             for (const auto& [k, v] : common) c.sets.emplace_back(k, scale_value(k, v));
             for (const auto& [k, v] : var.sets) c.sets.emplace_back(k, scale_value(k, v));
             for (const auto& o : overrides)

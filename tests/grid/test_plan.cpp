@@ -59,7 +59,7 @@ TEST(Plan, ExpandsCartesianProductSeedMajor) {
   EXPECT_EQ(c.eval_episodes, 5);
   EXPECT_EQ(c.preset, "acer/tnnls");
   auto s = sets_of(c);
-  EXPECT_EQ(s["train.learning_starts"], "10000");  // base value: the trainer scales it with d
+  EXPECT_EQ(s["train.learning_starts"], "30000");  // env steps of the run: base x d
   EXPECT_EQ(s["acer.b"], "3");
   EXPECT_EQ(s["train.checkpoint_every"], "100000");
   EXPECT_FALSE(s.count("susacer.e0"));
@@ -120,6 +120,13 @@ scale_keys: [susacer.te]
       parse_plan("{algos: [a], envs: [E], seeds: 1, budget: {steps: 10, eval_every: 5}}", "x", 1e-6);
   EXPECT_EQ(tiny.cells[0].steps, 1);
   EXPECT_EQ(tiny.cells[0].eval_every, 1);
+  // Per-algo learning start: named algos get value x d x scale, others keep their default (no --set).
+  const Plan ls = parse_plan(
+      "{algos: [acer, ppo], envs: [E], time_divisors: [3], seeds: 1, budget: {steps: 1e6, eval_every: 1e4, "
+      "learning_starts: {acer: 1e3}}}",
+      "ls", 0.5);
+  EXPECT_EQ(sets_of(ls.cells[0])["train.learning_starts"], "1500");
+  EXPECT_TRUE(ls.cells[1].sets.empty());
 }
 
 TEST(Plan, VariantsRestrictedToAlgos) {
