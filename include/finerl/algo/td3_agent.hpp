@@ -1,0 +1,49 @@
+#pragma once
+// TD3 agent class.
+#include <torch/torch.h>
+
+#include <memory>
+
+#include "finerl/algo/baseline_common.hpp"
+#include "finerl/algo/td3.hpp"
+#include "finerl/core/rng.hpp"
+#include "finerl/replay/replay_buffer.hpp"
+
+namespace finerl {
+
+class Td3Agent final : public Agent {
+ public:
+  Td3Agent(const EnvSpec& spec, const Td3Config& cfg, uint64_t seed);
+  std::string name() const override { return "td3"; }
+  UpdateSchedule schedule() const override { return {cfg_.learning_starts, cfg_.update_every, cfg_.gradient_steps}; }
+  void act(std::span<const float> obs, bool explore, std::span<float> action) override;
+  void observe(const Transition& t) override;
+  void on_episode_start() override {}
+  UpdateStats update() override;
+  void save(Archive& ar) const override;
+  void load(const Archive& ar) override;
+  void save_policy(Archive& ar) const override;
+  void load_policy(const Archive& ar) override;
+  bool export_policy(const std::string& path) const override;
+
+ private:
+  struct State {
+    Rng explore, replay;
+    int64_t steps = 0, updates = 0;
+    double last_actor_loss = 0.0;
+  };
+  torch::Tensor policy(nn::Mlp& net, const torch::Tensor& obs) { return torch::tanh(net->forward(obs)); }
+
+  Td3Config cfg_;
+  int64_t obs_dim_, act_dim_;
+  at::Generator gen_;
+  nn::Mlp actor_{nullptr}, actor_target_{nullptr};
+  baseline::TwinQ critic_{nullptr}, critic_target_{nullptr};
+  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_;
+  ReplayBuffer replay_;
+  TransitionBatch batch_;
+  baseline::Row obs_row_;
+  State state_;
+};
+
+}  // namespace finerl
