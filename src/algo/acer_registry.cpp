@@ -1,6 +1,35 @@
-// ACER family registration (issue 3). Filled in as the agents land.
+// ACER family registration (issue 3).
+#include "finerl/algo/acer.hpp"
+#include "finerl/algo/acer_n.hpp"
+#include "finerl/algo/acerac.hpp"
+#include "finerl/algo/acerac2020.hpp"
 #include "finerl/algo/registry.hpp"
+#include "finerl/algo/susacer.hpp"
 
 namespace finerl {
-std::vector<AgentFactoryEntry> acer_family_agents() { return {}; }
+std::vector<AgentFactoryEntry> acer_family_agents() {
+  using namespace acer;
+  return {
+      {"acer", "ACER: random-length trajectories, hard-truncated ratios (TNNLS/ICONIP baseline)",
+       [](const AgentContext& c) -> std::unique_ptr<Agent> {
+         return std::make_unique<AcerAgent>(c, AcerConfig::read(c.config));
+       }},
+      {"acer-n", "ACER with constant n and soft truncation (SusACER paper baseline)",
+       [](const AgentContext& c) -> std::unique_ptr<Agent> {
+         return std::make_unique<AcerNAgent>(c, AcerNConfig::read(c.config));
+       }},
+      {"acerac", "ACERAC (TNNLS): AR(1) actions, noise-value critic W(u, s)",
+       [](const AgentContext& c) -> std::unique_ptr<Agent> {
+         return std::make_unique<AceracAgent>(c, AceracConfig::read(c.config));
+       }},
+      {"acerac2020", "ACERAC (ICONIP 2020): AR(1) actions, V critic, average over n = 1..tau",
+       [](const AgentContext& c) -> std::unique_ptr<Agent> {
+         return std::make_unique<Acerac2020Agent>(c, Acerac2020Config::read(c.config));
+       }},
+      {"susacer", "SusACER: sustained actions with a decreasing expected duration",
+       [](const AgentContext& c) -> std::unique_ptr<Agent> {
+         return std::make_unique<SusacerAgent>(c, SusacerConfig::read(c.config));
+       }},
+  };
+}
 }  // namespace finerl

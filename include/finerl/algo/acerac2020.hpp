@@ -1,0 +1,47 @@
+#pragma once
+// ACERAC, ICONIP 2020 version (thesis ~l. 1155-1470): AR(1) noise, value critic V(s), and for every n
+// = 1..tau the n-step TD weighted by the softly truncated n-step sequence density ratio (eq. 13-15), averaged
+// over n.
+#include "finerl/algo/acer.hpp"
+#include "finerl/explore/ar1.hpp"
+
+namespace finerl::acer {
+
+struct Acerac2020Config {
+  CommonConfig common;
+  int64_t n = 4;       // tau (base); tau * d at time divisor d
+  double alpha = 0.5;  // base AR(1) coefficient
+  // Authors' code (acer_family.md §4), default off: divide by the window length L instead of tau, and average
+  // the bound penalty over the window's states.
+  bool compat_length_scaling = false;
+  static Acerac2020Config read(const Config& c);
+};
+
+struct Acerac2020Params {
+  double alpha, gamma, b, beta;
+  bool compat_length_scaling = false;
+};
+
+Losses acerac2020_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
+                         const torch::Tensor& std, const Acerac2020Params& p);
+
+class Acerac2020Agent final : public AcerAgentBase {
+ public:
+  Acerac2020Agent(const AgentContext& ctx, const Acerac2020Config& cfg);
+  void act(std::span<const float> obs, bool explore, std::span<float> action) override;
+  void observe(const Transition& t) override { push(t); }
+  void on_episode_start() override { noise_.reset(); }
+  UpdateStats update() override;
+
+ protected:
+  void save_extra(Archive& ar) const override { noise_.save(ar, "agent/noise"); }
+  void load_extra(const Archive& ar) override { noise_.load(ar, "agent/noise"); }
+
+ private:
+  int n_;
+  Acerac2020Params params_;
+  Ar1Process noise_;
+  std::vector<float> xi_;
+};
+
+}  // namespace finerl::acer

@@ -1,0 +1,159 @@
+#pragma once
+// Pieces the ACER-family agents share (design.md §2, §5): soft truncation, density ratios with a clamped
+// log-ratio, the bound penalty, Gaussian and O(L) AR(1) log-densities in LibTorch, n-step advantages, the
+// window-batch-to-tensor glue, the common config block and a base class holding actor, critic, Adam
+// optimisers, replay buffer and random streams (with their checkpointing), so that each algorithm file only
+// says how it acts and what its losses are.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "finerl/algo/agent.hpp"
+#include "finerl/algo/registry.hpp"
+#include "finerl/core/config.hpp"
+#include "finerl/core/rng.hpp"
+#include "finerl/core/time_scaling.hpp"
+#include "finerl/nn/mlp.hpp"
+#include "finerl/replay/replay_buffer.hpp"
+
+namespace finerl::acer {
+
+// Log-ratios are clamped to [-kLogRatioClamp, kLogRatioClamp] before exp: exp(20) = 4.9e8 is far above any
+// truncation level b, so the clamp changes no truncated ratio but keeps exp finite (and 0 * inf = NaN away).
+inline constexpr double kLogRatioClamp = 20.0;
+
+// ---- math
+// ------------------------------------------------------------------------------------------------------
+
+// psi_b(x) = b tanh(x / b)  (TNNLS eq. 19): soft truncation of density ratios.
+torch::Tensor soft_truncate(const torch::Tensor& x, double b);
+// exp(clamp(log_ratio)).
+torch::Tensor ratio_from_log(const torch::Tensor& log_ratio);
+// L(s, theta) = beta sum_i max(0, |A_i(s)| - 1)^2 over the last dim (acer_family.md §1.3): [..., dim] ->
+// [...].
+torch::Tensor bound_penalty(const torch::Tensor& mean, double beta);
+// ln N(x; mean, diag(std^2)) summed over the last dim; std broadcasts (e.g. [dim]).
+torch::Tensor gaussian_log_density(const torch::Tensor& x, const torch::Tensor& mean,
+                                   const torch::Tensor& std);
+// Per-step terms of the factorised AR(1) sequence log-density (design.md §5): xi [B, L, dim], prev [B, dim]
+// (xi_{j-1}), has_prev [B] in {0, 1}, std [dim]. Returns [B, L] with
+//   term_k = ln N(xi_k; alpha xi_{k-1}, (1 - alpha^2) C)  (xi_{-1} = prev),  term_0 = ln N(xi_0; 0, C) if
+//   !has_prev.
+// The L-step marginal of a cut window is the sum of its first L terms (the factorisation is causal), so
+// (terms * mask).sum(1) is the window density and terms.cumsum(1) gives every prefix (ACERAC 2020's n-step
+// ones).
+torch::Tensor ar1_step_log_density(const torch::Tensor& xi, const torch::Tensor& prev,
+                                   const torch::Tensor& has_prev, double alpha, const torch::Tensor& std);
+// m-step advantages A^m = sum_{k<m} gamma^k r_k + gamma^m (1 - terminal [m == L]) V(s_m) - V(s_0), m = 1..n
+// (reward [B, n] zero beyond L, values [B, n + 1] = V(s_0..s_n), length [B] int64, terminal [B]). For m > L
+// the value of m = L is repeated (FastACER's rule, acer_family.md §2.2). Returns [B, n].
+torch::Tensor n_step_advantages(const torch::Tensor& reward, const torch::Tensor& values,
+                                const torch::Tensor& length, const torch::Tensor& terminal, double gamma);
+// sum_{k<L} gamma^k r_k per row (reward zero beyond L): [B, n] -> [B].
+torch::Tensor discounted_sum(const torch::Tensor& reward, double gamma);
+
+// ---- replay glue
+// -----------------------------------------------------------------------------------------------
+
+// Views (no copy) of a WindowBatch as tensors; valid while the batch is alive and unchanged.
+struct WindowTensors {
+  torch::Tensor obs;                                    // [B, n + 1, obs]
+  torch::Tensor action;                                 // [B, n, act]
+  torch::Tensor reward;                                 // [B, n]
+  torch::Tensor behaviour;                              // [B, n, beh]
+  torch::Tensor mask;                                   // [B, n]
+  torch::Tensor length;                                 // [B] int64 (a copy: the buffer holds int32)
+  torch::Tensor terminal;                               // [B]
+  torch::Tensor has_prev;                               // [B]
+  torch::Tensor prev_obs, prev_action, prev_behaviour;  // [B, obs] [B, act] [B, beh]
+};
+WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int beh_dim);
+
+// ---- config
+// ----------------------------------------------------------------------------------------------------
+
+// Keys "<section>.<name>" every ACER-family agent reads, with base (d = 1) values.
+struct CommonConfig {
+  double gamma = 0.99;
+  double std = 0.4;  // fixed exploration std (all action dims)
+  double actor_lr = 1e-5, critic_lr = 1e-4;
+  double b = 2.0;     // truncation level
+  double beta = 0.1;  // bound penalty
+  double adam_eps = 1e-7;
+  int64_t memory_size = 1'000'000;
+  int64_t learning_starts = 10'000;
+  int64_t batch_size = 256;
+  int64_t update_every = 1;
+  std::vector<int64_t> actor_hidden = {256, 256}, critic_hidden = {256, 256};
+  std::string activation = "tanh", init = "normc";
+  // Reads every key (defaults = the values in `def`), validating ranges.
+  static CommonConfig read(const Config& c, const std::string& section, const CommonConfig& def);
+};
+
+// ---- base agent
+// ------------------------------------------------------------------------------------------------
+
+// Actor A(s; theta) (linear head = Gaussian mean), critic V(s) or W(u, s) (input [s, u]), Adam each, replay
+// buffer, random streams, counters; whole-state save/load. Derived classes implement
+// act/observe/on_episode_start/update and add their own exploration state through save_extra/load_extra.
+class AcerAgentBase : public Agent {
+ public:
+  AcerAgentBase(const AgentContext& ctx, std::string section, const CommonConfig& cfg,
+                int critic_extra_inputs, int behaviour_dim);
+  std::string name() const override { return section_; }
+  UpdateSchedule schedule() const override;
+  void save(Archive& ar) const override;
+  void load(const Archive& ar) override;
+  void save_policy(Archive& ar) const override;
+  void load_policy(const Archive& ar) override;
+  bool export_policy(const std::string& path) const override;
+
+  // For tests: the networks and the buffer.
+  nn::Mlp& actor() { return actor_; }
+  nn::Mlp& critic() { return critic_; }
+  const ReplayBuffer& replay() const { return *replay_; }
+  int64_t env_steps() const { return env_steps_; }
+
+ protected:
+  virtual void save_extra(Archive&) const {}
+  virtual void load_extra(const Archive&) {}
+  // A(s) for one observation (batch 1, InferenceMode) into `out` (act_dim floats).
+  void actor_mean(std::span<const float> obs, std::span<float> out);
+  // a = mean_buf_ + std * eps (eps ~ N(0, I) from the exploration stream) into `action`; returns ln N(a;
+  // mean, std^2).
+  double sample_gaussian(double std, std::span<float> action);
+  // Pushes the transition with the behaviour data in `behaviour_` and the given flag; counts env steps.
+  void push(const Transition& t, bool flagged = true);
+  // One optimiser step for each network from one forward pass: the actor loss gets gradients for theta only,
+  // the critic loss for nu only (a critic path inside the actor loss, e.g. ACERAC's grad_theta W term, leaves
+  // nu alone).
+  void step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss);
+  // Records the common stats and counts the update.
+  void finish_stats(UpdateStats& s, const torch::Tensor& actor_loss, const torch::Tensor& critic_loss,
+                    const torch::Tensor& rho);
+
+  const EnvSpec spec_;
+  const std::string section_;
+  const CommonConfig cfg_;
+  const TimeScaling ts_;
+  const int obs_dim_, act_dim_;
+  const double gamma_;  // gamma^(1/d)
+  nn::Mlp actor_{nullptr}, critic_{nullptr};
+  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_;
+  std::unique_ptr<ReplayBuffer> replay_;
+  WindowBatch window_;
+  Rng explore_rng_, replay_rng_;
+  torch::Tensor std_t_;           // [act] exploration std as a tensor
+  std::vector<float> behaviour_;  // behaviour data of the last act(explore=true), pushed by observe()
+  std::vector<float> mean_buf_;   // scratch for actor_mean
+  int64_t env_steps_ = 0, updates_ = 0;
+};
+
+// Re-initialises an MLP's Linear layers from `gen` (normc or torch's default U(-1/sqrt(in), 1/sqrt(in))), so
+// the initial weights follow the run seed and never the global torch generator.
+void init_mlp(nn::MlpImpl& mlp, nn::Init init, double head_gain, at::Generator& gen);
+
+}  // namespace finerl::acer

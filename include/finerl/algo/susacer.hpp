@@ -1,0 +1,60 @@
+#pragma once
+// SusACER (ICONIP 2023, thesis ~l. 1470-1785): actions sustained with probability 1 - p_t (E_t = 1/p_t, eq.
+// 11), behaviour std sigma / sqrt(E_t) (§4.2), trajectories of n steps starting at decision steps, per-step
+// ratios of eq. 3/4 with the current p, d = (1/n) sum_m A^m psi_b(IS^m), actor gradient from the first
+// action's density.
+#include "finerl/algo/acer.hpp"
+#include "finerl/explore/sustain.hpp"
+
+namespace finerl::acer {
+
+struct SusacerConfig {
+  CommonConfig common;
+  int64_t n = 8;     // base trajectory length = L_max; n * d at time divisor d
+  double e0 = 4.0;   // E_0
+  double t_e = 1e5;  // T_E in base env steps (x d)
+  // Authors' code (acer_family.md §5.3), default off: keep the behaviour std at sigma (their 1/sqrt(E_t)
+  // scaling is dead code).
+  bool compat_constant_std = false;
+  // Authors' pre-2023 code: multiply IS^m by K/N, the fraction of decision steps in the buffer.
+  bool compat_decision_fraction = false;
+  static SusacerConfig read(const Config& c);
+};
+
+// Behaviour fields stored per step.
+enum SusBehaviour : int { kLogPiEnv = 0, kLogPiA = 1, kKind = 2, kSusBehaviourDim = 3 };
+
+struct SusacerParams {
+  double gamma, b, beta;
+  double p;           // current decision probability p = 1 / E_now
+  double log_weight;  // log of the extra IS factor (compat K/N), 0 by default
+};
+
+// std: the CURRENT behaviour std [act] (sigma / sqrt(E_now)).
+Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
+                      const torch::Tensor& std, const SusacerParams& p);
+
+class SusacerAgent final : public AcerAgentBase {
+ public:
+  SusacerAgent(const AgentContext& ctx, const SusacerConfig& cfg);
+  void act(std::span<const float> obs, bool explore, std::span<float> action) override;
+  void observe(const Transition& t) override;
+  void on_episode_start() override { sustain_.reset(); }
+  UpdateStats update() override;
+  double expected_duration() const { return sustain_.schedule().expected_duration(env_steps_); }
+  double behaviour_std() const;  // sigma / sqrt(E_t) (or sigma with compat_constant_std)
+
+ protected:
+  void save_extra(Archive& ar) const override;
+  void load_extra(const Archive& ar) override;
+
+ private:
+  int n_;
+  bool constant_std_, decision_fraction_;
+  SustainProcess sustain_;
+  std::vector<float> last_action_;
+  bool last_flagged_ = true;
+  int64_t decisions_ = 0;  // decision steps pushed (for the compat K/N factor)
+};
+
+}  // namespace finerl::acer

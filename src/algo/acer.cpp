@@ -1,0 +1,98 @@
+// ACER (acer_family.md §2.1): the TNNLS / ICONIP baseline.
+//   trajectory s_0, a_0, ..., s_L with L = min(1 + Geometric(1 - lambda), episode end, buffer end)
+//   delta_k = r_k + gamma (1 - done_k) V(s_{k+1}) - V(s_k)
+//   c_k     = min(prod_{i<=k} pi(a_i|s_i) / pi_old_i, b)          hard-truncated cumulative ratio
+//   d       = sum_{k<L} gamma^k delta_k c_k
+//   actor: minimise -ln pi(a_0|s_0) d + L(s_0);  critic: minimise -V(s_0) d   (gradients at the first state)
+#include "finerl/algo/acer.hpp"
+
+#include <cmath>
+
+#include "finerl/core/error.hpp"
+
+namespace finerl::acer {
+
+AcerConfig AcerConfig::read(const Config& c) {
+  AcerConfig r;
+  CommonConfig def;  // TNNLS ACER at d = 1 (acer_family.md §3.5)
+  def.std = 0.3;
+  def.actor_lr = 1e-5;
+  def.critic_lr = 1e-5;
+  def.b = 2.0;
+  def.beta = 0.001;
+  def.learning_starts = 1000;
+  r.common = CommonConfig::read(c, "acer", def);
+  r.lambda = c.get_double("acer.lambda", r.lambda, Range::half_open(0.0, 1.0));
+  r.max_len = c.get_int("acer.max_len", r.max_len, Range::non_negative());
+  return r;
+}
+
+Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic, const torch::Tensor& std,
+                   double gamma, double b, double beta) {
+  const int64_t n = w.action.size(1);
+  torch::Tensor d, c;
+  {
+    torch::NoGradGuard no_grad;
+    const auto mean = actor.forward(w.obs.narrow(1, 0, n));  // [B, n, act]
+    const auto log_ratio = (gaussian_log_density(w.action, mean, std) - w.behaviour.select(2, 0)) * w.mask;
+    c = torch::clamp_max(ratio_from_log(torch::cumsum(log_ratio, 1)), b);  // c_k, hard truncation
+    const auto v = critic.forward(w.obs).squeeze(-1);                      // [B, n + 1]
+    const auto k = torch::arange(n, w.length.options()).unsqueeze(0);
+    const auto last = (k == (w.length.unsqueeze(1) - 1)).to(torch::kFloat32);
+    const auto done = w.terminal.unsqueeze(1) * last;
+    const auto delta = w.reward + gamma * (1.0 - done) * v.narrow(1, 1, n) - v.narrow(1, 0, n);
+    const auto disc = torch::pow(gamma, torch::arange(n, w.reward.options())).unsqueeze(0);
+    d = (disc * delta * c * w.mask).sum(1);  // [B]
+  }
+  const auto s0 = w.obs.select(1, 0);
+  const auto mean0 = actor.forward(s0);
+  const auto logp0 = gaussian_log_density(w.action.select(1, 0), mean0, std);
+  Losses out;
+  out.actor = (-logp0 * d + bound_penalty(mean0, beta)).mean();
+  out.critic = (-critic.forward(s0).squeeze(-1) * d).mean();
+  out.rho = c.masked_select(w.mask > 0.5);
+  out.d = d;
+  return out;
+}
+
+AcerAgent::AcerAgent(const AgentContext& ctx, const AcerConfig& cfg)
+    : AcerAgentBase(ctx, "acer", cfg.common, 0, 1), lambda_(ts_.lambda(cfg.lambda)) {
+  // Cap of the geometric length: P(L > cap) = lambda^(cap - 2) ~ e^-10 for the auto value.
+  max_len_ = cfg.max_len > 0 ? static_cast<int>(cfg.max_len)
+                             : 1 + static_cast<int>(std::ceil(10.0 / (1.0 - lambda_)));
+  lengths_.resize(static_cast<size_t>(cfg_.batch_size));
+}
+
+void AcerAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
+  actor_mean(obs, mean_buf_);
+  if (!explore) {
+    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    return;
+  }
+  // a ~ N(A(s), sigma^2 I); the behaviour data is ln pi_old(a|s).
+  behaviour_[0] = static_cast<float>(sample_gaussian(cfg_.std, action));
+}
+
+UpdateStats AcerAgent::update() {
+  UpdateStats s;
+  if (!replay_->can_sample()) return s;
+  int longest = 1;
+  for (auto& l : lengths_) {  // 1 + Geometric(1 - lambda): support {2, 3, ...}, capped
+    l = static_cast<int32_t>(std::min<int64_t>(1 + replay_rng_.geometric(1.0 - lambda_), max_len_));
+    longest = std::max(longest, static_cast<int>(l));
+  }
+  WindowRequest req;
+  req.batch = static_cast<int>(cfg_.batch_size);
+  req.max_len = longest;
+  req.lengths = lengths_;
+  replay_->sample_windows(req, replay_rng_, window_);
+  const auto w = window_tensors(window_, obs_dim_, act_dim_, 1);
+  const auto l = acer_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
+  step(l.actor, l.critic);
+  finish_stats(s, l.actor, l.critic, l.rho);
+  s.add("d_mean", l.d.mean().item<double>());
+  s.add("window_len", w.length.to(torch::kFloat64).mean().item<double>());
+  return s;
+}
+
+}  // namespace finerl::acer

@@ -1,0 +1,78 @@
+// ACER with constant n (acer_family.md §2.2; the SusACER paper's ACER baseline):
+//   A^m   = sum_{k<m} gamma^k r_k + gamma^m (1 - done [m == L]) V(s_m) - V(s_0),   m = 1..n
+//   IS^m  = prod_{k<m} pi(a_k|s_k) / pi_old_k,   rho^m = psi_b(IS^m) = b tanh(IS^m / b)  (soft truncation)
+//   beyond a cut window (m > L) A^m and rho^m repeat their m = L values
+//   d     = (1/n) sum_m A^m rho^m;  actor: -ln pi(a_0|s_0) d + L(s_0);  critic: -V(s_0) d
+#include "finerl/algo/acer_n.hpp"
+
+#include <cmath>
+
+namespace finerl::acer {
+
+AcerNConfig AcerNConfig::read(const Config& c) {
+  AcerNConfig r;
+  CommonConfig def;  // authors' defaults/fastacer
+  def.std = 0.4;
+  def.actor_lr = 3e-5;
+  def.critic_lr = 1e-4;
+  def.b = 3.0;
+  def.beta = 0.1;
+  def.learning_starts = 10000;
+  r.common = CommonConfig::read(c, "acer-n", def);
+  r.n = c.get_int("acer-n.n", r.n, Range::closed(1, 10000));
+  return r;
+}
+
+Losses acer_n_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
+                     const torch::Tensor& std, double gamma, double b, double beta) {
+  const int64_t n = w.action.size(1);
+  torch::Tensor d, rho;
+  {
+    torch::NoGradGuard no_grad;
+    const auto mean = actor.forward(w.obs.narrow(1, 0, n));
+    const auto log_ratio = (gaussian_log_density(w.action, mean, std) - w.behaviour.select(2, 0)) * w.mask;
+    rho = soft_truncate(ratio_from_log(torch::cumsum(log_ratio, 1)), b);  // rho^m, m = 1..n
+    const auto v = critic.forward(w.obs).squeeze(-1);
+    const auto adv = n_step_advantages(w.reward, v, w.length, w.terminal, gamma);
+    d = (adv * rho).mean(1);
+  }
+  const auto s0 = w.obs.select(1, 0);
+  const auto mean0 = actor.forward(s0);
+  const auto logp0 = gaussian_log_density(w.action.select(1, 0), mean0, std);
+  Losses out;
+  out.actor = (-logp0 * d + bound_penalty(mean0, beta)).mean();
+  out.critic = (-critic.forward(s0).squeeze(-1) * d).mean();
+  out.rho = rho.select(1, n - 1);
+  out.d = d;
+  return out;
+}
+
+AcerNAgent::AcerNAgent(const AgentContext& ctx, const AcerNConfig& cfg)
+    : AcerAgentBase(ctx, "acer-n", cfg.common, 0, 1), n_(static_cast<int>(ts_.steps(cfg.n))) {}
+
+void AcerNAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
+  actor_mean(obs, mean_buf_);
+  if (!explore) {
+    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    return;
+  }
+  // a ~ N(A(s), sigma^2 I); the behaviour data is ln pi_old(a|s).
+  behaviour_[0] = static_cast<float>(sample_gaussian(cfg_.std, action));
+}
+
+UpdateStats AcerNAgent::update() {
+  UpdateStats s;
+  if (!replay_->can_sample()) return s;
+  WindowRequest req;
+  req.batch = static_cast<int>(cfg_.batch_size);
+  req.max_len = n_;
+  replay_->sample_windows(req, replay_rng_, window_);
+  const auto w = window_tensors(window_, obs_dim_, act_dim_, 1);
+  const auto l = acer_n_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
+  step(l.actor, l.critic);
+  finish_stats(s, l.actor, l.critic, l.rho);
+  s.add("d_mean", l.d.mean().item<double>());
+  return s;
+}
+
+}  // namespace finerl::acer

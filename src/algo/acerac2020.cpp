@@ -1,0 +1,99 @@
+// ACERAC, ICONIP 2020 version (eq. 13-15). Same AR(1) behaviour and stored means as the TNNLS version; critic
+// V(s). For a window i..i+L-1 and every n = 1..tau:
+//   d_i^n = (sum_{k<n} gamma^k r_{i+k} + gamma^n V(s_{i+n}) [0 if terminal] - V(s_i)) psi_b(pi^n / pi_old^n),
+//   with pi^n the n-step sequence density (the first n causal factors; conditional on xi_{i-1} unless i
+//   starts an episode) and d_i^n = 0 for n > L (the window was cut there); actor ascent  (1/tau) sum_n grad
+//   ln pi^n d_i^n - grad L(s_i),   critic ascent (1/tau) sum_n grad V(s_i) d_i^n.
+#include "finerl/algo/acerac2020.hpp"
+
+namespace finerl::acer {
+
+Acerac2020Config Acerac2020Config::read(const Config& c) {
+  Acerac2020Config r;
+  CommonConfig def;  // ICONIP 2020 Table 1 (Ant / HalfCheetah / Hopper column)
+  def.std = 0.4;
+  def.actor_lr = 3e-5;
+  def.critic_lr = 6e-5;
+  def.b = 2.0;
+  def.beta = 0.001;
+  def.learning_starts = 1000;
+  r.common = CommonConfig::read(c, "acerac2020", def);
+  r.n = c.get_int("acerac2020.n", r.n, Range::closed(1, 10000));
+  r.alpha = c.get_double("acerac2020.alpha", r.alpha, Range::half_open(0.0, 1.0));
+  r.compat_length_scaling = c.get_bool("acerac2020.compat_length_scaling", r.compat_length_scaling);
+  return r;
+}
+
+Losses acerac2020_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
+                         const torch::Tensor& std, const Acerac2020Params& p) {
+  const int64_t n = w.action.size(1);
+  const auto Lf = w.length.to(torch::kFloat32);
+  const auto A = actor.forward(w.obs.narrow(1, 0, n));  // [B, n, act], with gradient
+  torch::Tensor X_prev, v;
+  {
+    torch::NoGradGuard no_grad;
+    X_prev = (w.prev_action - actor.forward(w.prev_obs)) * w.has_prev.unsqueeze(1);
+    v = critic.forward(w.obs).squeeze(-1);  // V(s_i .. s_{i+n})
+  }
+  // Prefix log-densities ln pi^n, n = 1..tau (cumulative sums of the causal factors).
+  const auto logp_now =
+      torch::cumsum(ar1_step_log_density(w.action - A, X_prev, w.has_prev, p.alpha, std) * w.mask, 1);
+  const auto xi_old_prev = (w.prev_action - w.prev_behaviour) * w.has_prev.unsqueeze(1);
+  const auto logp_old = torch::cumsum(
+      ar1_step_log_density(w.action - w.behaviour, xi_old_prev, w.has_prev, p.alpha, std) * w.mask, 1);
+  const auto rho = soft_truncate(ratio_from_log(logp_now.detach() - logp_old), p.b);  // [B, n]
+  const auto td = n_step_advantages(w.reward, v, w.length, w.terminal, p.gamma);      // exact for n <= L
+  const auto denom =
+      p.compat_length_scaling ? Lf.unsqueeze(1) : torch::full_like(Lf, static_cast<double>(n)).unsqueeze(1);
+  const auto dn = (td * rho * w.mask / denom).detach();  // d_i^n / tau, zero for n > L
+  torch::Tensor penalty;
+  if (p.compat_length_scaling)
+    penalty = (bound_penalty(A, p.beta) * w.mask).sum(1) / Lf;
+  else  // eq. 14: L(s_i, theta)
+    penalty = bound_penalty(A.select(1, 0), p.beta);
+  const auto v0 = critic.forward(w.obs.select(1, 0)).squeeze(-1);
+  Losses out;
+  out.actor = (-(logp_now * dn).sum(1) + penalty).mean();
+  out.critic = (-v0 * dn.sum(1)).mean();
+  out.rho = rho.masked_select(w.mask > 0.5);
+  out.d = dn.sum(1);
+  return out;
+}
+
+Acerac2020Agent::Acerac2020Agent(const AgentContext& ctx, const Acerac2020Config& cfg)
+    : AcerAgentBase(ctx, "acerac2020", cfg.common, 0, static_cast<int>(ctx.spec.action.dim())),
+      n_(static_cast<int>(ts_.steps(cfg.n))),
+      params_{ts_.alpha(cfg.alpha), gamma_, cfg_.b, cfg_.beta, cfg.compat_length_scaling},
+      noise_(Ar1Spec{ts_.alpha(cfg.alpha), std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
+      xi_(ctx.spec.action.dim()) {}
+
+void Acerac2020Agent::act(std::span<const float> obs, bool explore, std::span<float> action) {
+  actor_mean(obs, mean_buf_);
+  if (!explore) {
+    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    return;
+  }
+  noise_.sample(explore_rng_, xi_);
+  for (int i = 0; i < act_dim_; ++i) {
+    const auto k = static_cast<size_t>(i);
+    action[k] = mean_buf_[k] + xi_[k];
+    behaviour_[k] = mean_buf_[k];
+  }
+}
+
+UpdateStats Acerac2020Agent::update() {
+  UpdateStats s;
+  if (!replay_->can_sample()) return s;
+  WindowRequest req;
+  req.batch = static_cast<int>(cfg_.batch_size);
+  req.max_len = n_;
+  replay_->sample_windows(req, replay_rng_, window_);
+  const auto w = window_tensors(window_, obs_dim_, act_dim_, act_dim_);
+  const auto l = acerac2020_losses(w, *actor_, *critic_, std_t_, params_);
+  step(l.actor, l.critic);
+  finish_stats(s, l.actor, l.critic, l.rho);
+  s.add("d_mean", l.d.mean().item<double>());
+  return s;
+}
+
+}  // namespace finerl::acer

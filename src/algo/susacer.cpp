@@ -1,0 +1,151 @@
+// SusACER (ICONIP 2023). Behaviour at env step t (explore/sustain.hpp):
+//   E_t = E_0 + (1 - E_0) min(t / T_E, 1),  p_t = 1 / E_t                                        (eq. 11, eq.
+//   1) a~ ~ pi_a(.|s_t) = N(A(s_t), sigma_t^2),  sigma_t = sigma / sqrt(E_t)                          (§4.2)
+//   a_t = a_{t-1} with probability 1 - p_t (never at an episode start or once L_max = n is reached), else a~.
+// Stored per step: ln pi_env(a_t) (ln(1 - p_t) if sustained, ln p_t + ln pi_a(a_t) if chosen, ln pi_a(a_t) if
+// forced), ln pi_a(a~), the step kind; decision steps (not sustained) are flagged so windows start there.
+// Update on a window tau..tau+L-1 starting at a decision step, with the CURRENT p = 1/E_t and std sigma_t:
+//   per-step ratio (eq. 3/4): k = 0: pi_a(a_0)/pi_a,old(a_0); sustained: (1 - p)/(1 - p_k);
+//                             chosen: (p/p_k) pi_a(a_k)/pi_a,old(a_k); forced: pi_a(a_k)/pi_a,old(a_k)
+//   IS^m = prod_{k<m} ratio_k, rho^m = psi_b(IS^m), A^m as eq. 9, d = (1/n) sum_m A^m rho^m         (Alg. 1)
+//   actor ascent grad ln pi_a(a_tau|s_tau) d - grad L(s_tau);  critic ascent grad V(s_tau) d.
+#include "finerl/algo/susacer.hpp"
+
+#include <cmath>
+
+namespace finerl::acer {
+
+SusacerConfig SusacerConfig::read(const Config& c) {
+  SusacerConfig r;
+  CommonConfig def;  // authors' defaults/susacer
+  def.std = 0.4;
+  def.actor_lr = 3e-5;
+  def.critic_lr = 1e-4;
+  def.b = 3.0;
+  def.beta = 0.1;
+  def.learning_starts = 10000;
+  r.common = CommonConfig::read(c, "susacer", def);
+  r.n = c.get_int("susacer.n", r.n, Range::closed(1, 10000));
+  r.e0 = c.get_double("susacer.e0", r.e0, Range::at_least(1.0));
+  r.t_e = c.get_double("susacer.t_e", r.t_e, Range::positive());
+  r.compat_constant_std = c.get_bool("susacer.compat_constant_std", r.compat_constant_std);
+  r.compat_decision_fraction = c.get_bool("susacer.compat_decision_fraction", r.compat_decision_fraction);
+  return r;
+}
+
+Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
+                      const torch::Tensor& std, const SusacerParams& p) {
+  const int64_t n = w.action.size(1);
+  torch::Tensor d, rho;
+  {
+    torch::NoGradGuard no_grad;
+    const auto mean = actor.forward(w.obs.narrow(1, 0, n));
+    const auto logpa = gaussian_log_density(w.action, mean, std);  // ln pi_a(a_k | s_k; theta), current std
+    const auto kind = w.behaviour.select(2, kKind);
+    const auto sustained = (kind > 0.5) & (kind < 1.5);
+    const auto chosen = kind < 0.5;
+    // ln(1 - p) for p -> 1 goes to -inf: floor it so the clamp below gives a ratio of ~0, never NaN.
+    const double log_keep = std::log(std::max(1.0 - p.p, 1e-30));
+    auto log_now = torch::where(sustained, torch::full_like(logpa, log_keep),
+                                logpa + chosen.to(torch::kFloat32) * std::log(p.p));
+    auto log_old = w.behaviour.select(2, kLogPiEnv).clone();
+    // The first step of the trajectory is a decision step: its ratio is the plain pi_a ratio (eq. 3).
+    log_now.select(1, 0).copy_(logpa.select(1, 0));
+    log_old.select(1, 0).copy_(w.behaviour.select(2, kLogPiA).select(1, 0));
+    const auto log_is = torch::cumsum((log_now - log_old) * w.mask, 1) + p.log_weight;
+    rho = soft_truncate(ratio_from_log(log_is), p.b);  // rho^m, m = 1..n (eq. 10)
+    const auto v = critic.forward(w.obs).squeeze(-1);
+    const auto adv = n_step_advantages(w.reward, v, w.length, w.terminal, p.gamma);  // eq. 9
+    d = (adv * rho).mean(1);                                                         // Alg. 1 line 6
+  }
+  const auto s0 = w.obs.select(1, 0);
+  const auto mean0 = actor.forward(s0);
+  const auto logp0 = gaussian_log_density(w.action.select(1, 0), mean0, std);
+  Losses out;
+  out.actor = (-logp0 * d + bound_penalty(mean0, p.beta)).mean();
+  out.critic = (-critic.forward(s0).squeeze(-1) * d).mean();
+  out.rho = rho.select(1, n - 1);
+  out.d = d;
+  return out;
+}
+
+SusacerAgent::SusacerAgent(const AgentContext& ctx, const SusacerConfig& cfg)
+    : AcerAgentBase(ctx, "susacer", cfg.common, 0, kSusBehaviourDim),
+      n_(static_cast<int>(ts_.steps(cfg.n))),
+      constant_std_(cfg.compat_constant_std),
+      decision_fraction_(cfg.compat_decision_fraction),
+      sustain_(SustainSchedule{cfg.e0, static_cast<double>(ts_.steps(1)) * cfg.t_e}, n_),  // L_max = n
+      last_action_(ctx.spec.action.dim(), 0.0f) {}
+
+double SusacerAgent::behaviour_std() const {
+  return constant_std_ ? cfg_.std : cfg_.std / std::sqrt(expected_duration());
+}
+
+void SusacerAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
+  actor_mean(obs, mean_buf_);
+  if (!explore) {  // evaluation: A(s), no noise, no sustain
+    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    return;
+  }
+  const SustainDecision dec = sustain_.step(env_steps_, explore_rng_);
+  const double sigma_t = behaviour_std();
+  // A fresh a~ is drawn every step (also when it is discarded), so the stream does not depend on the
+  // decisions.
+  const double logpa = sample_gaussian(sigma_t, action);
+  double log_env = logpa;
+  if (dec.kind == SustainKind::Sustained) {
+    std::copy(last_action_.begin(), last_action_.end(), action.begin());
+    log_env = std::log(1.0 - dec.p);
+  } else if (dec.kind == SustainKind::Chosen) {
+    log_env = std::log(dec.p) + logpa;
+  }
+  behaviour_[kLogPiEnv] = static_cast<float>(log_env);
+  behaviour_[kLogPiA] = static_cast<float>(logpa);
+  behaviour_[kKind] = static_cast<float>(static_cast<int>(dec.kind));
+  last_flagged_ = !dec.sustained();
+  std::copy(action.begin(), action.end(), last_action_.begin());
+}
+
+void SusacerAgent::observe(const Transition& t) {
+  if (last_flagged_) ++decisions_;
+  push(t, last_flagged_);
+}
+
+UpdateStats SusacerAgent::update() {
+  UpdateStats s;
+  if (!replay_->can_sample()) return s;
+  WindowRequest req;
+  req.batch = static_cast<int>(cfg_.batch_size);
+  req.max_len = n_;
+  req.flagged_starts = true;  // trajectories start at decision steps (tau in T_a)
+  replay_->sample_windows(req, replay_rng_, window_);
+  const auto w = window_tensors(window_, obs_dim_, act_dim_, kSusBehaviourDim);
+  const double e_now = expected_duration();
+  const auto std_now = torch::full({act_dim_}, behaviour_std(), torch::kFloat32);
+  SusacerParams p{gamma_, cfg_.b, cfg_.beta, 1.0 / e_now, 0.0};
+  // Compat: K/N, approximated by the share of decision steps among all steps pushed so far.
+  if (decision_fraction_ && env_steps_ > 0)
+    p.log_weight = std::log(static_cast<double>(decisions_) / static_cast<double>(env_steps_));
+  const auto l = susacer_losses(w, *actor_, *critic_, std_now, p);
+  step(l.actor, l.critic);
+  finish_stats(s, l.actor, l.critic, l.rho);
+  s.add("d_mean", l.d.mean().item<double>());
+  s.add("expected_duration", e_now);
+  return s;
+}
+
+void SusacerAgent::save_extra(Archive& ar) const {
+  sustain_.save(ar, "agent/sustain");
+  ar.put_vector("agent/last_action", last_action_);
+  ar.put<uint8_t>("agent/last_flagged", last_flagged_ ? 1 : 0);
+  ar.put("agent/decisions", decisions_);
+}
+
+void SusacerAgent::load_extra(const Archive& ar) {
+  sustain_.load(ar, "agent/sustain");
+  ar.get_into("agent/last_action", std::span<float>(last_action_));
+  last_flagged_ = ar.get<uint8_t>("agent/last_flagged") != 0;
+  decisions_ = ar.get<int64_t>("agent/decisions");
+}
+
+}  // namespace finerl::acer
