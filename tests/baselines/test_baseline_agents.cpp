@@ -1,0 +1,197 @@
+// The four baseline agents end to end on Pendulum: config validation, exact save/load resume (identical actions
+// and update statistics afterwards), policy save/load, and a short smoke run per agent that must give finite losses
+// and a measurable improvement for a fixed seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "finerl/algo/registry.hpp"
+#include "finerl/core/error.hpp"
+#include "finerl/env/env.hpp"
+#include "loop.hpp"
+
+namespace finerl {
+namespace {
+
+Config small_config(const std::string& algo) {
+  Config c;
+  if (algo == "ppo") {
+    c.set("ppo.horizon", "128");
+    c.set("ppo.minibatch", "32");
+    c.set("ppo.epochs", "2");
+    c.set_list("ppo.hidden", {"16", "16"});
+    c.set("ppo.normalize_obs", "true");
+    return c;
+  }
+  c.set(algo + ".buffer_size", "1000");
+  c.set(algo + ".learning_starts", "100");
+  c.set(algo + ".batch_size", "32");
+  c.set_list(algo + ".hidden", {"16", "16"});
+  return c;
+}
+
+std::unique_ptr<Agent> make(const std::string& algo, const EnvSpec& spec, const Config& c, uint64_t seed) {
+  return make_agent(algo, AgentContext{spec, c, seed});
+}
+
+class Baseline : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Baseline, SaveLoadResumesExactly) {
+  const std::string algo = GetParam();
+  auto env = make_env("Pendulum");
+  const Config cfg = small_config(algo);
+  auto agent = make(algo, env->spec(), cfg, 5);
+  test::Loop loop(*env, *agent, 99);
+  loop.run(300);  // past learning start and (PPO) one iteration; mid-episode and (PPO) mid-rollout
+  Archive ar;
+  agent->save(ar);
+  const Archive restored = Archive::deserialize(ar.serialize());
+  const auto env_state = env->get_state();
+  const auto obs = loop.obs;
+  const bool in_ep = loop.in_episode;
+  const Rng seeds = loop.seeds;
+
+  std::vector<float> acts_a, acts_b;
+  std::vector<UpdateStats> stats_a, stats_b;
+  loop.run(300, &acts_a, &stats_a);
+
+  auto env2 = make_env("Pendulum");
+  env2->reset(0);
+  env2->set_state(env_state);
+  auto agent2 = make(algo, env2->spec(), cfg, 12345);  // another seed: everything must come from the checkpoint
+  agent2->load(restored);
+  test::Loop loop2(*env2, *agent2, 0);
+  loop2.obs = obs;
+  loop2.in_episode = in_ep;
+  loop2.seeds = seeds;
+  loop2.step = 300;
+  loop2.run(300, &acts_b, &stats_b);
+
+  ASSERT_EQ(acts_a.size(), acts_b.size());
+  for (size_t i = 0; i < acts_a.size(); ++i) ASSERT_EQ(acts_a[i], acts_b[i]) << algo << " action " << i;
+  ASSERT_FALSE(stats_a.empty());
+  ASSERT_EQ(stats_a.size(), stats_b.size());
+  for (size_t k = 0; k < stats_a.size(); ++k) {
+    ASSERT_EQ(stats_a[k].values.size(), stats_b[k].values.size());
+    for (size_t j = 0; j < stats_a[k].values.size(); ++j)
+      ASSERT_EQ(stats_a[k].values[j].second, stats_b[k].values[j].second) << algo << " " << stats_a[k].values[j].first;
+  }
+}
+
+TEST_P(Baseline, PolicySaveLoadAndExport) {
+  const std::string algo = GetParam();
+  auto env = make_env("Pendulum");
+  const Config cfg = small_config(algo);
+  auto a = make(algo, env->spec(), cfg, 1);
+  test::Loop loop(*env, *a, 3);
+  loop.run(300);
+  Archive pol;
+  a->save_policy(pol);
+  auto b = make(algo, env->spec(), cfg, 2);
+  b->load_policy(pol);
+  const float obs[3] = {0.3f, -0.9f, 1.5f};
+  float xa[1], xb[1];
+  a->act(obs, false, xa);
+  b->act(obs, false, xb);
+  EXPECT_EQ(xa[0], xb[0]);
+  const auto path = std::filesystem::temp_directory_path() / ("finerl_export_" + algo + ".pt");
+  EXPECT_TRUE(a->export_policy(path.string()));
+  EXPECT_GT(std::filesystem::file_size(path), 100u);
+  std::filesystem::remove(path);
+}
+
+TEST_P(Baseline, ConfigErrorsNameTheKey) {
+  const std::string algo = GetParam();
+  auto env = make_env("Pendulum");
+  Config c;
+  c.set(algo + ".gamma", "1.5");
+  try {
+    make(algo, env->spec(), c, 0);
+    FAIL() << "no error for gamma 1.5";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(algo + ".gamma"), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, Baseline, ::testing::Values("sac", "td3", "ppo", "cdau"));
+
+// ---- smoke runs: finite losses and improvement for a fixed seed ----
+
+struct Smoke {
+  double before = 0, after = 0;
+  bool finite = true;
+  std::vector<double> losses;  // per update, of `loss_key`
+};
+
+Smoke smoke(const std::string& algo, const Config& cfg, int64_t steps, const std::string& loss_key) {
+  auto env = make_env("Pendulum");
+  auto eval_env = make_env("Pendulum");
+  auto agent = make(algo, env->spec(), cfg, 0);
+  Smoke s;
+  s.before = test::evaluate(*eval_env, *agent, 5);
+  test::Loop loop(*env, *agent, 0);
+  std::vector<UpdateStats> stats;
+  loop.run(steps, nullptr, &stats);
+  for (const auto& st : stats) {
+    for (const auto& kv : st.values) s.finite = s.finite && std::isfinite(kv.second);
+    s.losses.push_back(test::stat(st, loss_key));
+  }
+  s.after = test::evaluate(*eval_env, *agent, 5);
+  std::printf("[smoke %s] eval return %.1f -> %.1f over %lld steps, %zu updates\n", algo.c_str(), s.before, s.after,
+              static_cast<long long>(steps), stats.size());
+  return s;
+}
+
+TEST(Smoke, Sac) {
+  Config c;
+  c.set_list("sac.hidden", {"64", "64"});
+  c.set("sac.learning_starts", "500");
+  c.set("sac.buffer_size", "10000");
+  c.set("sac.lr", "1e-3");
+  const auto s = smoke("sac", c, 4000, "critic_loss");
+  EXPECT_TRUE(s.finite);
+  EXPECT_GT(s.after, s.before + 300);
+}
+
+TEST(Smoke, Td3) {
+  Config c;
+  c.set_list("td3.hidden", {"64", "64"});
+  c.set("td3.learning_starts", "500");
+  c.set("td3.buffer_size", "10000");
+  c.set("td3.lr", "1e-3");
+  const auto s = smoke("td3", c, 4000, "critic_loss");
+  EXPECT_TRUE(s.finite);
+  EXPECT_GT(s.after, s.before + 300);
+}
+
+TEST(Smoke, Cdau) {
+  Config c;
+  c.set_list("cdau.hidden", {"64", "64"});
+  c.set("cdau.learning_starts", "500");
+  c.set("cdau.buffer_size", "10000");
+  const auto s = smoke("cdau", c, 4000, "critic_loss");
+  EXPECT_TRUE(s.finite);
+  EXPECT_GT(s.after, s.before + 100);
+}
+
+TEST(Smoke, Ppo) {
+  Config c;
+  c.set("ppo.horizon", "1024");
+  c.set("ppo.gamma", "0.9");
+  c.set("ppo.lr", "1e-3");
+  c.set("ppo.vf_clip", "0");
+  c.set("ppo.normalize_obs", "true");
+  const auto s = smoke("ppo", c, 8 * 1024, "critic_loss");
+  EXPECT_TRUE(s.finite);
+  ASSERT_EQ(s.losses.size(), 8u);
+  // PPO needs ~1e5 steps on Pendulum; within this budget the critic must at least learn the return scale.
+  EXPECT_LT(s.losses.back(), 0.5 * s.losses.front());
+}
+
+}  // namespace
+}  // namespace finerl
