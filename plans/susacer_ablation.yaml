@@ -4,7 +4,7 @@
 # Ant (4, 3e4), HalfCheetah (4, 3e5), Hopper (2, 3e5), Walker2d (2, 1e5)); `finerl report` ranks the variants.
 # Other hyperparameters: the susacer defaults (acer_family.md §5.2: gamma 0.99, n 8, b 3, sigma 0.4, ...).
 name: susacer_ablation
-description: SusACER E0 x T_E ablation (susacer.e0 in {2,4,8} x susacer.te in {3e4,1e5,3e5}), d = 1, 5 seeds
+description: SusACER E0 x T_E ablation (susacer.e0 in {2,4,8} x susacer.t_e in {3e4,1e5,3e5}), d = 1, 5 seeds
 algos: [susacer]
 envs: [Ant, HalfCheetah, Hopper, Walker2d]
 time_divisors: [1]
@@ -13,7 +13,8 @@ budget:
   steps: 3e6
   eval_every: 30000
   eval_episodes: 5
+preset: susacer/iconip2023   # n 8, b 3, sigma 0.4, lr 3e-5/1e-4; the sweep's e0/t_e override its per-env values
 sweep:
   susacer.e0: [2, 4, 8]
-  susacer.te: [3e4, 1e5, 3e5]
-scale_keys: [susacer.te]   # T_E is a horizon in env steps: --scale shrinks it with the budget
+  susacer.t_e: [3e4, 1e5, 3e5]
+scale_keys: [susacer.t_e]  # T_E is a horizon in env steps: --scale shrinks it with the budget

@@ -10,13 +10,16 @@ budget:
   steps: 3e6
   eval_every: 30000
   eval_episodes: 5
+preset:
+  susacer: susacer/iconip2023   # also holds these per-env (E0, T_E); the overrides below make them explicit
+  acer-n: acer-n/iconip2023
 overrides:
   - when: {algo: susacer, env: Ant}
-    set: {susacer.e0: 4, susacer.te: 3e4}
+    set: {susacer.e0: 4, susacer.t_e: 3e4}
   - when: {algo: susacer, env: HalfCheetah}
-    set: {susacer.e0: 4, susacer.te: 3e5}
+    set: {susacer.e0: 4, susacer.t_e: 3e5}
   - when: {algo: susacer, env: Hopper}
-    set: {susacer.e0: 2, susacer.te: 3e5}
+    set: {susacer.e0: 2, susacer.t_e: 3e5}
   - when: {algo: susacer, env: Walker2d}
-    set: {susacer.e0: 2, susacer.te: 1e5}
-scale_keys: [susacer.te]
+    set: {susacer.e0: 2, susacer.t_e: 1e5}
+scale_keys: [susacer.t_e]

@@ -14,4 +14,8 @@ budget:
   steps: 3e6
   eval_every: 30000
   eval_episodes: 5
-preset: "{algo}/tnnls"
+# ACER and ACERAC: the TNNLS presets (per-env/d step sizes of Table VI for ACER). SAC, PPO, CDAU: the agents'
+# defaults (TNNLS Table V values where the paper gives them; see docs/algorithms of the baselines).
+preset:
+  acer: acer/tnnls
+  acerac: acerac/tnnls

@@ -1,11 +1,13 @@
 // finerl grid --plan PLAN.yaml [--jobs N] [--list] [--cell K] [--scale F] [--out DIR]
 // Expands a plan into cells and runs them as child `finerl train` processes (src/train/grid.cpp).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
+#include "finerl/algo/presets.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/train/grid.hpp"
 #include "finerl/train/plan.hpp"
@@ -35,8 +37,27 @@ std::string self_exe() {
   return p.string();
 }
 
+// --scale also shrinks the learning start a cell's preset gives (e.g. acerac/tnnls: 1e4 base steps), unless
+// the plan sets one itself: `--set <algo>.learning_starts=<base x scale>` (a base value; the agent multiplies
+// by d).
+void scale_preset_learning_starts(Plan& plan) {
+  if (plan.scale == 1.0) return;
+  for (auto& c : plan.cells) {
+    if (c.preset.empty()) continue;
+    const std::string key = c.algo + ".learning_starts";
+    bool set_by_plan = false;
+    for (const auto& [k, v] : c.sets) set_by_plan = set_by_plan || k == key || k == "train.learning_starts";
+    if (set_by_plan) continue;
+    const Config preset = preset_config(c.preset, c.env, c.time_divisor);
+    if (!preset.has(key)) continue;
+    const double base = preset.get_double(key, 0.0);
+    c.sets.emplace_back(key, std::to_string(static_cast<int64_t>(std::llround(base * plan.scale))));
+  }
+}
+
 int run(const GridArgs& a) {
-  const Plan plan = load_plan(a.plan, a.scale);
+  Plan plan = load_plan(a.plan, a.scale);
+  scale_preset_learning_starts(plan);
   GridOptions opt;
   opt.out_dir = a.out.empty() ? default_out(plan) : a.out;
   opt.exe = self_exe();

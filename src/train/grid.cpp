@@ -140,6 +140,11 @@ GridSummary run_grid(const Plan& plan, const std::vector<int>& cells, const Grid
   fs::create_directories(meta, ec);
   if (ec) throw IoError("grid: cannot create " + meta.string() + ": " + ec.message());
   const int threads = opt.threads > 0 ? opt.threads : threads_per_job(opt.jobs, available_cores());
+  // Budget mismatches (a folder of another --scale) are errors: find them before any child starts.
+  for (int k : cells) {
+    const PlanCell& c = plan.cells.at(static_cast<size_t>(k));
+    inspect_cell((out / c.name).string(), c.steps);
+  }
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;

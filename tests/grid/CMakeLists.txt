@@ -8,3 +8,6 @@ finerl_test(test_grid SOURCES ${FINERL_GRID_TEST_SOURCES} ${FINERL_GRID_UNDER_TE
   DEPS finerl_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 target_include_directories(test_grid PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(test_grid PRIVATE FINERL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# CLI tests run the real binary: build it first.
+target_compile_definitions(test_grid PRIVATE FINERL_EXE="$<TARGET_FILE:finerl>")
+add_dependencies(test_grid finerl)

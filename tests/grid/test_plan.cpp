@@ -99,20 +99,20 @@ envs: [Hopper]
 time_divisors: [1, 10]
 seeds: 1
 budget: {steps: 3e6, eval_every: 30000, learning_starts: 1e4}
-sweep: {susacer.e0: [2, 8], susacer.te: [3e4, 1e5]}
-scale_keys: [susacer.te]
+sweep: {susacer.e0: [2, 8], susacer.t_e: [3e4, 1e5]}
+scale_keys: [susacer.t_e]
 )",
                             "s.yaml", 0.1);
   ASSERT_EQ(p.cells.size(), 2u * 4);
   const PlanCell& c = p.cells[1];
-  EXPECT_EQ(c.name, "Hopper-d1-susacer-e0_2-te_1e5-s0");
+  EXPECT_EQ(c.name, "Hopper-d1-susacer-e0_2-t_e_1e5-s0");
   EXPECT_EQ(c.steps, 300'000);
   EXPECT_EQ(c.eval_every, 3'000);
   auto s = sets_of(c);
   EXPECT_EQ(s["train.learning_starts"], "1000");
-  EXPECT_EQ(s["susacer.te"], "10000");
+  EXPECT_EQ(s["susacer.t_e"], "10000");
   EXPECT_EQ(s["susacer.e0"], "2");  // not a scale key
-  EXPECT_EQ(p.cells[4].name, "Hopper-d10-susacer-e0_2-te_3e4-s0");
+  EXPECT_EQ(p.cells[4].name, "Hopper-d10-susacer-e0_2-t_e_3e4-s0");
   EXPECT_EQ(p.cells[4].steps, 3'000'000);
   EXPECT_EQ(p.cells[4].eval_every, 30'000);
   // Tiny scales never reach zero.
@@ -194,13 +194,20 @@ TEST(Plan, ShippedPlansHaveThePapersBudgets) {
   EXPECT_EQ(steps_by_d[1], 3'000'000);
   EXPECT_EQ(steps_by_d[3], 9'000'000);
   EXPECT_EQ(steps_by_d[10], 30'000'000);
+  for (const auto& c : tnnls.cells) {
+    if (c.algo == "acer" || c.algo == "acerac") {
+      EXPECT_EQ(c.preset, c.algo + "/tnnls");
+    } else {
+      EXPECT_EQ(c.preset, "") << c.name;
+    }
+  }
 
   const Plan abl = load_plan(dir + "susacer_ablation.yaml");
   EXPECT_EQ(abl.cells.size(), 4u * 9 * 5);
   std::set<std::pair<std::string, std::string>> grid;
   for (const auto& c : abl.cells) {
     auto s = sets_of(c);
-    grid.insert({s["susacer.e0"], s["susacer.te"]});
+    grid.insert({s["susacer.e0"], s["susacer.t_e"]});
   }
   EXPECT_EQ(grid.size(), 9u);
   EXPECT_TRUE(grid.count({"8", "3e5"}));
@@ -211,7 +218,7 @@ TEST(Plan, ShippedPlansHaveThePapersBudgets) {
     auto s = sets_of(c);
     if (c.algo == "susacer" && c.env == "Hopper") {
       EXPECT_EQ(s["susacer.e0"], "2");
-      EXPECT_EQ(s["susacer.te"], "3e5");
+      EXPECT_EQ(s["susacer.t_e"], "3e5");
     }
     if (c.algo != "susacer") {
       EXPECT_FALSE(s.count("susacer.e0")) << c.name;

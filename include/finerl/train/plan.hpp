@@ -23,12 +23,12 @@
 //   them) overrides:                             # conditional --set; `when` fields: algo, env, d, variant
 //   (value|list)
 //     - when: {algo: susacer, env: Ant}
-//       set: {susacer.e0: 4, susacer.te: 3e4}
+//       set: {susacer.e0: 4, susacer.t_e: 3e4}
 //   variants:                              # named override sets, crossed with everything else
 //     - {name: short, set: {acerac.n: 1}}
-//   sweep: {susacer.e0: [2, 4, 8], susacer.te: [3e4, 1e5, 3e5]}   # generates variants (cartesian product)
+//   sweep: {susacer.e0: [2, 4, 8], susacer.t_e: [3e4, 1e5, 3e5]}   # generates variants (cartesian product)
 //   variant_algos: [susacer]               # optional: variants apply only to these algos (others run once)
-//   scale_keys: [susacer.te]               # --set keys that --scale multiplies too (budgets always scale)
+//   scale_keys: [susacer.t_e]               # --set keys that --scale multiplies too (budgets always scale)
 //
 // Cells are ordered seed-major (all tasks of seed 0 first), so a partly run grid already covers every task.
 // `scale` (finerl grid --scale) multiplies steps, eval_every, learning_starts and every `scale_keys` value

@@ -1,0 +1,192 @@
+// CLI-level tests: the built `finerl` runs plans/smoke.yaml through `finerl grid` (parallel, skip, resume
+// after SIGINT) and `finerl report`. FINERL_EXE is the path of the finerl target (tests/grid/CMakeLists.txt).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "finerl/train/plan.hpp"
+#include "finerl/train/report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace finerl {
+namespace {
+
+std::string source_dir() {
+  const char* s = std::getenv("FINERL_SOURCE_DIR");
+  return s ? s : FINERL_TEST_SOURCE_DIR;
+}
+const std::string kExe = FINERL_EXE;
+
+struct Result {
+  int rc;
+  std::string out;
+};
+
+Result sh(const std::string& cmd) {
+  Result r{-1, ""};
+  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (size_t n = std::fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("finerl_test_cli_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// metrics.csv without the wall-clock columns (steps_per_s, wall_time_s: the last two).
+std::string metrics_without_clock(const fs::path& run) {
+  std::istringstream in(slurp(run / "metrics.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    for (int i = 0; i < 2; ++i) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+const std::string plan() {
+  return source_dir() + "/plans/smoke.yaml";
+}
+
+TEST(Cli, GridListsCellsWithCommands) {
+  const fs::path out = temp_dir("list");
+  const Result r = sh(kExe + " grid --plan " + plan() + " --list --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("0\tPendulum-d1-random-s0\tfresh\tfinerl train --algo random --env Pendulum "
+                       "--time-divisor 1 --seed 0 --steps 2000 --out " +
+                       (out / "Pendulum-d1-random-s0").string() + " --threads "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("3\tPendulum-d2-random-s1\tfresh\t"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--steps 4000"), std::string::npos);
+  EXPECT_NE(r.out.find("train.eval_every=1000"), std::string::npos);  // 500 x d
+  EXPECT_FALSE(fs::exists(out / "Pendulum-d1-random-s0"));            // --list runs nothing
+  const Result bad = sh(kExe + " grid --plan " + plan() + " --cell 9 --out " + out.string());
+  EXPECT_EQ(bad.rc, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--cell 9 is out of range"), std::string::npos) << bad.out;
+  const Result missing = sh(kExe + " grid --plan /nonexistent.yaml");
+  EXPECT_EQ(missing.rc, 2) << missing.out;
+  fs::remove_all(out);
+}
+
+TEST(Cli, GridRunsSkipsAndReports) {
+  const fs::path out = temp_dir("run");
+  const Result r = sh(kExe + " grid --plan " + plan() + " --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("2 jobs x 1 threads"), std::string::npos) << r.out;
+  const Plan p = load_plan(plan());
+  for (const auto& c : p.cells) {
+    const fs::path run = out / c.name;
+    ASSERT_TRUE(fs::exists(run / "status.json")) << c.name << "\n" << r.out;
+    EXPECT_NE(slurp(run / "status.json").find("finished"), std::string::npos) << c.name;
+    const RunData d = load_run(run.string());
+    EXPECT_EQ(d.time_divisor, c.time_divisor);
+    EXPECT_EQ(d.seed, c.seed);
+    ASSERT_FALSE(d.rows.empty());
+    EXPECT_EQ(d.column("env_step").back(), static_cast<double>(c.steps)) << c.name;
+  }
+  // Second call: everything finished -> nothing runs.
+  const Result again = sh(kExe + " grid --plan " + plan() + " --jobs 2 --out " + out.string());
+  EXPECT_EQ(again.rc, 0) << again.out;
+  EXPECT_NE(again.out.find("0 finished now, 4 already done"), std::string::npos) << again.out;
+  // A scaled plan must not reuse these folders.
+  const Result scaled = sh(kExe + " grid --plan " + plan() + " --scale 0.5 --out " + out.string());
+  EXPECT_NE(scaled.rc, 0);
+  EXPECT_NE(scaled.out.find("another --scale"), std::string::npos) << scaled.out;
+
+  // Report over the grid folder: two groups (d = 1, d = 2) of two seeds, figures drawn.
+  const fs::path rep = out / "report";
+  const Result rr = sh(kExe + " report --runs " + out.string() + " --out " + rep.string());
+  ASSERT_EQ(rr.rc, 0) << rr.out;
+  EXPECT_NE(rr.out.find("4 runs, 2 groups"), std::string::npos) << rr.out;
+  for (const char* f : {"report.md", "results.csv", "tables/final.md", "tables/aulc.md",
+                        "curves/Pendulum-d1.png", "curves/Pendulum-d2.png", "curves/Pendulum-all-d.png"})
+    EXPECT_TRUE(fs::exists(rep / f)) << f << "\n" << rr.out;
+  // The table's final return is the mean over the two seeds' last evaluations.
+  std::vector<RunData> d1;
+  for (const auto& c : p.cells)
+    if (c.time_divisor == 1) d1.push_back(load_run((out / c.name).string()));
+  ASSERT_EQ(d1.size(), 2u);
+  const auto groups = analyse_runs(d1);
+  ASSERT_EQ(groups.size(), 1u);
+  const double expect =
+      0.5 * (d1[0].column("eval_return_mean").back() + d1[1].column("eval_return_mean").back());
+  EXPECT_DOUBLE_EQ(groups[0].final_return.mean, expect);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f ± ", expect);
+  EXPECT_NE(slurp(rep / "tables" / "final.md").find(buf), std::string::npos)
+      << slurp(rep / "tables" / "final.md");
+  fs::remove_all(out);
+}
+
+TEST(Cli, InterruptedGridResumesToTheSameMetrics) {
+  // One long cell (--scale 400: 800k steps, eval every 200k): SIGINT the grid mid-run, rerun it, and compare
+  // the metrics with an uninterrupted run of the same cell.
+  const fs::path out = temp_dir("resume"), ref = temp_dir("resume_ref");
+  const std::string cmd_tail = " grid --plan " + plan() + " --cell 0 --scale 400 --threads 1 --out ";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string o = out.string(), pl = plan();
+    ::execl(kExe.c_str(), kExe.c_str(), "grid", "--plan", pl.c_str(), "--cell", "0", "--scale", "400",
+            "--threads", "1", "--out", o.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path run = out / "Pendulum-d1-random-s0";
+  const auto t0 = std::chrono::steady_clock::now();
+  // Wait for the first post-start evaluation row (header + step 0 + step 200000).
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    if (fs::exists(run / "metrics.csv")) {
+      const std::string m = slurp(run / "metrics.csv");
+      if (std::count(m.begin(), m.end(), '\n') >= 3) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::kill(pid, SIGINT);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  const int rc = WEXITSTATUS(st);
+  const std::string status = slurp(run / "status.json");
+  if (rc == 0) {
+    GTEST_SKIP() << "the run finished before SIGINT arrived; status " << status;
+  }
+  EXPECT_EQ(rc, 130) << status;
+  EXPECT_NE(status.find("interrupted"), std::string::npos) << status;
+  const Result resumed = sh(kExe + cmd_tail + out.string());
+  ASSERT_EQ(resumed.rc, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("(resume)"), std::string::npos) << resumed.out;
+  const Result full = sh(kExe + cmd_tail + ref.string());
+  ASSERT_EQ(full.rc, 0) << full.out;
+  EXPECT_EQ(metrics_without_clock(run), metrics_without_clock(ref / "Pendulum-d1-random-s0"));
+  fs::remove_all(out);
+  fs::remove_all(ref);
+}
+
+}  // namespace
+}  // namespace finerl
