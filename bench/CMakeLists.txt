@@ -5,6 +5,8 @@ foreach(src ${FINERL_BENCH_SOURCES})
   add_executable(${name} ${src})
   if(name STREQUAL "bench_replay")  # torch-free: links only its own layer, so it builds without LibTorch
     target_link_libraries(${name} PRIVATE finerl_replay benchmark::benchmark)
+  elseif(name STREQUAL "bench_env")  # torch-free too: the env layer only
+    target_link_libraries(${name} PRIVATE finerl_env benchmark::benchmark)
   else()
     target_link_libraries(${name} PRIVATE finerl_train finerl_algo finerl_nn benchmark::benchmark)
   endif()
