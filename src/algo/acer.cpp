@@ -38,7 +38,7 @@ Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& crit
     c = torch::clamp_max(ratio_from_log(torch::cumsum(log_ratio, 1)), b);  // c_k, hard truncation
     const auto v = critic.forward(w.obs).squeeze(-1);                      // [B, n + 1]
     const auto k = torch::arange(n, w.length.options()).unsqueeze(0);
-    const auto last = (k == (w.length.unsqueeze(1) - 1)).to(torch::kFloat32);
+    const auto last = (k == (w.length.unsqueeze(1) - 1)).to(w.reward.scalar_type());
     const auto done = w.terminal.unsqueeze(1) * last;
     const auto delta = w.reward + gamma * (1.0 - done) * v.narrow(1, 1, n) - v.narrow(1, 0, n);
     const auto disc = torch::pow(gamma, torch::arange(n, w.reward.options())).unsqueeze(0);
@@ -89,8 +89,7 @@ UpdateStats AcerAgent::update() {
   const auto w = window_tensors(window_, obs_dim_, act_dim_, 1);
   const auto l = acer_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
   step(l.actor, l.critic);
-  finish_stats(s, l.actor, l.critic, l.rho);
-  s.add("d_mean", l.d.mean().item<double>());
+  finish_stats(s, l);
   s.add("window_len", w.length.to(torch::kFloat64).mean().item<double>());
   return s;
 }

@@ -70,8 +70,7 @@ UpdateStats AcerNAgent::update() {
   const auto w = window_tensors(window_, obs_dim_, act_dim_, 1);
   const auto l = acer_n_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
   step(l.actor, l.critic);
-  finish_stats(s, l.actor, l.critic, l.rho);
-  s.add("d_mean", l.d.mean().item<double>());
+  finish_stats(s, l);
   return s;
 }
 

@@ -43,7 +43,7 @@ Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
                      const torch::Tensor& std, const AceracParams& p) {
   const int64_t n = w.action.size(1);
   const auto& L = w.length;
-  const auto Lf = L.to(torch::kFloat32);
+  const auto Lf = L.to(w.reward.scalar_type());
   // One actor forward over s_j .. s_{j+n} (with gradient: ln pi and u_{j+L-1} need it).
   const auto A = actor.forward(w.obs);  // [B, n + 1, act]
   const auto A_win = A.narrow(1, 0, n);
@@ -130,9 +130,7 @@ UpdateStats AceracAgent::update() {
   const auto w = window_tensors(window_, obs_dim_, act_dim_, act_dim_);
   const auto l = acerac_losses(w, *actor_, *critic_, std_t_, params_);
   step(l.actor, l.critic);
-  finish_stats(s, l.actor, l.critic, l.rho);
-  s.add("d_mean", l.d.mean().item<double>());
-  s.add("td_abs", l.d.abs().mean().item<double>());
+  finish_stats(s, l);
   return s;
 }
 

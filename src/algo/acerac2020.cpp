@@ -27,7 +27,7 @@ Acerac2020Config Acerac2020Config::read(const Config& c) {
 Losses acerac2020_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                          const torch::Tensor& std, const Acerac2020Params& p) {
   const int64_t n = w.action.size(1);
-  const auto Lf = w.length.to(torch::kFloat32);
+  const auto Lf = w.length.to(w.reward.scalar_type());
   const auto A = actor.forward(w.obs.narrow(1, 0, n));  // [B, n, act], with gradient
   torch::Tensor X_prev, v;
   {
@@ -91,8 +91,7 @@ UpdateStats Acerac2020Agent::update() {
   const auto w = window_tensors(window_, obs_dim_, act_dim_, act_dim_);
   const auto l = acerac2020_losses(w, *actor_, *critic_, std_t_, params_);
   step(l.actor, l.critic);
-  finish_stats(s, l.actor, l.critic, l.rho);
-  s.add("d_mean", l.d.mean().item<double>());
+  finish_stats(s, l);
   return s;
 }
 

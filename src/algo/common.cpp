@@ -81,9 +81,9 @@ WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int
   WindowTensors t;
   t.obs = view(w.obs, {B, n + 1, obs_dim});
   t.action = view(w.action, {B, n, act_dim});
-  t.reward = view(w.reward, {B, n});
-  t.behaviour = view(w.behaviour, {B, n, beh_dim});
   t.mask = view(w.mask, {B, n});
+  t.reward = view(w.reward, {B, n}) * t.mask;  // the buffer zero-fills past L; n-step sums rely on it
+  t.behaviour = view(w.behaviour, {B, n, beh_dim});
   t.length = torch::from_blob(const_cast<int32_t*>(w.length.data()), {B}, torch::kInt32).to(torch::kInt64);
   t.terminal = view(w.terminal, {B});
   t.has_prev = view(w.has_prev, {B});
@@ -219,13 +219,14 @@ void AcerAgentBase::step(const torch::Tensor& actor_loss, const torch::Tensor& c
   critic_opt_->step();
 }
 
-void AcerAgentBase::finish_stats(UpdateStats& s, const torch::Tensor& actor_loss,
-                                 const torch::Tensor& critic_loss, const torch::Tensor& rho) {
+void AcerAgentBase::finish_stats(UpdateStats& s, const Losses& l) {
   ++updates_;
-  s.add("actor_loss", actor_loss.item<double>());
-  s.add("critic_loss", critic_loss.item<double>());
-  s.add("rho_mean", rho.mean().item<double>());
-  s.add("rho_max", rho.max().item<double>());
+  s.add("actor_loss", l.actor.item<double>());
+  s.add("critic_loss", l.critic.item<double>());
+  s.add("rho_mean", l.rho.mean().item<double>());
+  s.add("rho_max", l.rho.max().item<double>());
+  s.add("d_mean", l.d.mean().item<double>());
+  s.add("d_abs", l.d.abs().mean().item<double>());
 }
 
 void AcerAgentBase::save(Archive& ar) const {

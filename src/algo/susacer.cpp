@@ -47,7 +47,7 @@ Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& c
     // ln(1 - p) for p -> 1 goes to -inf: floor it so the clamp below gives a ratio of ~0, never NaN.
     const double log_keep = std::log(std::max(1.0 - p.p, 1e-30));
     auto log_now = torch::where(sustained, torch::full_like(logpa, log_keep),
-                                logpa + chosen.to(torch::kFloat32) * std::log(p.p));
+                                logpa + chosen.to(logpa.scalar_type()) * std::log(p.p));
     auto log_old = w.behaviour.select(2, kLogPiEnv).clone();
     // The first step of the trajectory is a decision step: its ratio is the plain pi_a ratio (eq. 3).
     log_now.select(1, 0).copy_(logpa.select(1, 0));
@@ -128,8 +128,7 @@ UpdateStats SusacerAgent::update() {
     p.log_weight = std::log(static_cast<double>(decisions_) / static_cast<double>(env_steps_));
   const auto l = susacer_losses(w, *actor_, *critic_, std_now, p);
   step(l.actor, l.critic);
-  finish_stats(s, l.actor, l.critic, l.rho);
-  s.add("d_mean", l.d.mean().item<double>());
+  finish_stats(s, l);
   s.add("expected_duration", e_now);
   return s;
 }

@@ -13,12 +13,6 @@ struct AcerConfig {
   static AcerConfig read(const Config& c);
 };
 
-struct Losses {
-  torch::Tensor actor, critic;  // scalars to minimise
-  torch::Tensor rho;            // the ratios used (for stats), flattened
-  torch::Tensor d;              // [B] the (detached) TD estimate multiplying the gradients
-};
-
 // The ACER losses of one window batch (lengths inside `w`). std: [act].
 Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic, const torch::Tensor& std,
                    double gamma, double b, double beta);

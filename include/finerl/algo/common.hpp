@@ -55,6 +55,13 @@ torch::Tensor n_step_advantages(const torch::Tensor& reward, const torch::Tensor
 // sum_{k<L} gamma^k r_k per row (reward zero beyond L): [B, n] -> [B].
 torch::Tensor discounted_sum(const torch::Tensor& reward, double gamma);
 
+// What each agent's loss function returns.
+struct Losses {
+  torch::Tensor actor, critic;  // scalars to minimise
+  torch::Tensor rho;            // the ratios used (for stats), flattened
+  torch::Tensor d;              // [B] the (detached) TD estimate multiplying the gradients
+};
+
 // ---- replay glue
 // -----------------------------------------------------------------------------------------------
 
@@ -131,9 +138,9 @@ class AcerAgentBase : public Agent {
   // the critic loss for nu only (a critic path inside the actor loss, e.g. ACERAC's grad_theta W term, leaves
   // nu alone).
   void step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss);
-  // Records the common stats and counts the update.
-  void finish_stats(UpdateStats& s, const torch::Tensor& actor_loss, const torch::Tensor& critic_loss,
-                    const torch::Tensor& rho);
+  // Records the common stats (actor_loss, critic_loss, rho_mean, rho_max, d_mean, d_abs) and counts the
+  // update.
+  void finish_stats(UpdateStats& s, const Losses& l);
 
   const EnvSpec spec_;
   const std::string section_;

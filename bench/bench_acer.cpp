@@ -1,0 +1,109 @@
+// ACER-family benchmarks (docs/benchmarks-acer.md): one update of each agent at window length n = 2, 6, 20
+// with 256-256 networks and batch 256 on HalfCheetah-sized data (obs 17, action 6), and end-to-end env
+// steps/s on Pendulum (acting + storing + one update per step).
+//   ./build/bench/bench_acer --benchmark_filter=Update
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "finerl/algo/registry.hpp"
+#include "finerl/core/config.hpp"
+#include "finerl/env/env.hpp"
+#include "finerl/nn/threads.hpp"
+
+namespace {
+
+using namespace finerl;
+
+std::unique_ptr<Agent> make(const std::string& algo, const EnvSpec& spec, const Config& cfg) {
+  for (auto& e : acer_family_agents())
+    if (e.name == algo) return e.make(AgentContext{spec, cfg, 1});
+  return nullptr;
+}
+
+Config config_for(const std::string& algo, int n) {
+  Config c;
+  c.set(algo + ".memory_size", "50000");
+  c.set(algo + ".learning_starts", "0");
+  if (algo == "acer")  // mean trajectory length 1 + 1/(1 - lambda) = n
+    c.set("acer.lambda", std::to_string(n <= 2 ? 0.0 : 1.0 - 1.0 / (n - 1)));
+  else
+    c.set(algo + ".n", std::to_string(n));
+  return c;
+}
+
+void fill(Agent& agent, const EnvSpec& spec, int steps) {
+  Rng rng(5);
+  std::vector<float> obs(spec.observation.dim()), next(obs.size()), act(spec.action.dim());
+  for (auto& x : obs) x = static_cast<float>(rng.normal());
+  agent.on_episode_start();
+  for (int t = 0; t < steps; ++t) {
+    agent.act(obs, true, act);
+    for (auto& x : next) x = static_cast<float>(rng.normal());
+    const bool end = (t + 1) % 1000 == 0;
+    agent.observe(Transition{obs, act, rng.normal(), false, end, next});
+    obs = next;
+    if (end) agent.on_episode_start();
+  }
+}
+
+void BM_Update(benchmark::State& state, const std::string& algo) {
+  nn::configure_threads(0);
+  EnvSpec spec;
+  spec.id = "synthetic";
+  spec.observation = Box::uniform(17, -10.0f, 10.0f);
+  spec.action = Box::uniform(6, -1.0f, 1.0f);
+  spec.dt = 0.0165;
+  const int n = static_cast<int>(state.range(0));
+  auto agent = make(algo, spec, config_for(algo, n));
+  fill(*agent, spec, 20000);
+  for (auto _ : state) benchmark::DoNotOptimize(agent->update());
+  state.counters["n"] = n;
+}
+
+void BM_PendulumSteps(benchmark::State& state, const std::string& algo) {
+  nn::configure_threads(0);
+  auto env = make_env("Pendulum");
+  Config cfg;
+  cfg.set(algo + ".memory_size", "100000");
+  cfg.set(algo + ".learning_starts", "0");
+  auto agent = make(algo, env->spec(), cfg);
+  std::vector<float> obs, act(env->spec().action.dim());
+  uint64_t ep = 0;
+  bool reset = true;
+  int64_t steps = 0;
+  for (auto _ : state) {
+    if (reset) {
+      auto o = env->reset(ep++);
+      obs.assign(o.begin(), o.end());
+      agent->on_episode_start();
+    }
+    agent->act(obs, true, act);
+    const auto r = env->step(act);
+    agent->observe(Transition{obs, act, r.reward, r.terminated, r.truncated, r.obs});
+    obs.assign(r.obs.begin(), r.obs.end());
+    reset = r.terminated || r.truncated;
+    if (++steps > 64) agent->update();  // one update per env step once a few steps are stored
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+#define ACER_BENCH(name, algo)                          \
+  BENCHMARK_CAPTURE(BM_Update, name, std::string(algo)) \
+      ->Arg(2)                                          \
+      ->Arg(6)                                          \
+      ->Arg(20)                                         \
+      ->Unit(benchmark::kMillisecond);                  \
+  BENCHMARK_CAPTURE(BM_PendulumSteps, name, std::string(algo))->MinTime(3.0)
+
+ACER_BENCH(acer, "acer");
+ACER_BENCH(acer_n, "acer-n");
+ACER_BENCH(acerac, "acerac");
+ACER_BENCH(acerac2020, "acerac2020");
+ACER_BENCH(susacer, "susacer");
+
+BENCHMARK_MAIN();
