@@ -5,3 +5,8 @@ if(ZLIB_FOUND)
   target_compile_definitions(test_mujoco PRIVATE FINERL_HAVE_ZLIB)
   target_link_libraries(test_mujoco PRIVATE ${ZLIB_LIBRARIES})
 endif()
+# `finerl render` end to end (needs the CLI binary; a few seconds).
+if(TARGET finerl)
+  add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh $<TARGET_FILE:finerl>)
+  set_tests_properties(render_cli PROPERTIES TIMEOUT 120)
+endif()
