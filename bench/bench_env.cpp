@@ -138,7 +138,8 @@ BENCHMARK(BM_Render)
     ->Args({1, 320, 240})
     ->Args({1, 640, 480})
     ->Args({2, 320, 240})
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();  // llvmpipe rasterises on worker threads: wall time is the cost
 
 }  // namespace
 
