@@ -1,0 +1,72 @@
+#include "run_setup.hpp"
+
+#include <filesystem>
+
+#include "finerl/algo/presets.hpp"
+#include "finerl/algo/registry.hpp"
+#include "finerl/core/error.hpp"
+#include "finerl/nn/threads.hpp"
+
+namespace finerl::cli {
+
+RunParts build_run(Config& cfg) {
+  RunParts p;
+  std::vector<std::string> algos;
+  for (const auto& a : list_agents()) algos.push_back(a.name);
+  p.preset = cfg.get_string("run.preset", "");
+  p.env_name = cfg.get_string("run.env", "Pendulum");
+  p.time_divisor = static_cast<int>(cfg.get_int("env.time_divisor", 1, Range::closed(1, 1000)));
+  if (!p.preset.empty()) {
+    const Config preset = preset_config(p.preset, p.env_name, p.time_divisor);  // UsageError if unknown
+    cfg.merge_defaults(preset);
+  }
+  p.algo = cfg.get_string("run.algo", "random");
+  if (std::find(algos.begin(), algos.end(), p.algo) == algos.end()) {
+    std::string known;
+    for (const auto& a : algos) known += (known.empty() ? "" : ", ") + a;
+    throw UsageError("unknown algorithm '" + p.algo + "'; known algorithms: " + known);
+  }
+  if (!p.preset.empty()) {
+    for (const auto& info : list_presets())
+      if (info.name == p.preset && info.algo != p.algo)
+        throw UsageError("preset '" + p.preset + "' configures algorithm '" + info.algo + "', not '" +
+                         p.algo + "'");
+  }
+  p.seed = static_cast<uint64_t>(cfg.get_int("run.seed", 0, Range::closed(0, 9.0e15)));
+  p.threads = static_cast<int>(cfg.get_int("run.threads", 0, Range::closed(0, 1024)));
+  nn::configure_threads(p.threads);
+  EnvOptions eo;
+  eo.time_divisor = p.time_divisor;
+  eo.max_episode_steps = static_cast<int>(cfg.get_int("env.max_episode_steps", -1, Range::at_least(-1)));
+  p.env = make_env(p.env_name, eo);
+  p.eval_env = make_env(p.env_name, eo);
+  p.agent = make_agent(p.algo, AgentContext{p.env->spec(), cfg, p.seed});
+  return p;
+}
+
+LoadedRun load_run(const std::string& run_dir, const std::string& which) {
+  namespace fs = std::filesystem;
+  const std::string cfg_path = run_dir + "/config.yaml";
+  if (!fs::exists(cfg_path))
+    throw UsageError("'" + run_dir + "' is not a finerl run folder (no config.yaml)");
+  if (which != "best" && which != "latest")
+    throw UsageError("--checkpoint must be best or latest, got '" + which + "'");
+  LoadedRun r;
+  r.config = Config::from_yaml_file(cfg_path);
+  RunParts parts = build_run(r.config);
+  std::string ck = run_dir + "/checkpoints/" + which + ".ckpt";
+  if (!fs::exists(ck) && which == "best") ck = run_dir + "/checkpoints/latest.ckpt";
+  if (!fs::exists(ck)) throw CheckpointError("run '" + run_dir + "' has no checkpoint (" + ck + ")");
+  const Archive ar = Archive::read_file(ck);
+  if (ar.get_string("meta/algo") != parts.algo)
+    throw CheckpointError("checkpoint '" + ck + "' is of algorithm '" + ar.get_string("meta/algo") +
+                          "', the run's config says '" + parts.algo + "'");
+  parts.agent->load_policy(ar);
+  r.algo = parts.algo;
+  r.env_name = parts.env_name;
+  r.env = std::move(parts.env);
+  r.agent = std::move(parts.agent);
+  return r;
+}
+
+}  // namespace finerl::cli

@@ -1,0 +1,95 @@
+#pragma once
+// The Trainer: runs an agent on an env for a budget of env steps with the papers' evaluation protocol
+// (deterministic test episodes on a separate env instance at step 0 and every `eval_every` steps), writes the
+// run folder (design.md §7), checkpoints atomically every `checkpoint_every` steps and on SIGINT/SIGTERM, and
+// resumes exactly: everything the loop mutates lives in TrainerState, which the checkpoint serialises whole
+// together with the agent's and the env's state, so a resumed run writes the same metrics as an uninterrupted
+// one.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "finerl/algo/agent.hpp"
+#include "finerl/core/config.hpp"
+#include "finerl/core/rng.hpp"
+#include "finerl/env/env.hpp"
+#include "finerl/train/metrics.hpp"
+
+namespace finerl {
+
+enum class ProgressMode { Auto, Tty, Plain, None };
+
+struct TrainerOptions {
+  int64_t total_steps = 100'000;
+  int64_t eval_every = 10'000;  // 0: evaluate only at the start and the end
+  int eval_episodes = 5;
+  bool evaluate = true;          // false: no evaluation at all (metrics rows carry NaN returns)
+  int64_t checkpoint_every = 0;  // 0: checkpoint only at the end and on signals
+  UpdateSchedule schedule{};     // when to call agent.update()
+  double hf_cutoff_hz = 0.0;     // action_hf_share cutoff; 0: a quarter of the Nyquist frequency of the env
+  uint64_t seed = 0;             // run seed: env reset and evaluation streams derive from it
+  std::string out_dir;           // empty: write nothing (library use / tests)
+  ProgressMode progress = ProgressMode::Auto;
+  double log_every_s = 30.0;  // plain-mode progress lines
+  std::string algo, env;      // recorded in checkpoints; a checkpoint of another algo/env is rejected
+  std::string config_yaml;    // resolved config, recorded in checkpoints
+  static TrainerOptions from(const Config& c, const EnvSpec& spec, const UpdateSchedule& agent_schedule);
+};
+
+enum class TrainOutcome { Finished, Interrupted };
+
+struct TrainerState {
+  int64_t env_step = 0, episodes = 0, updates = 0, evaluations = 0;
+  Rng reset_rng, eval_rng;  // train-env reset seeds; evaluation-env seeds (never shared)
+  std::vector<float> obs;   // current observation of the training env
+  bool in_episode = false;
+  double episode_return = 0.0;
+  int64_t episode_length = 0;
+  double train_return_sum = 0.0;  // training episodes finished since the last row
+  int64_t train_returns = 0;
+  std::vector<std::pair<std::string, double>> stat_sums;  // agent stats since the last row
+  int64_t stat_count = 0;
+  double best_eval = -std::numeric_limits<double>::infinity();
+  double wall_time_s = 0.0;  // accumulated over sessions (informational)
+  MetricsTable metrics;
+};
+
+class Trainer {
+ public:
+  // `eval_env` is a separate instance of the same task (make_env twice).
+  Trainer(Env& env, Env& eval_env, Agent& agent, TrainerOptions opts);
+  TrainOutcome run();
+
+  void save_checkpoint(const std::string& path) const;
+  void load_checkpoint(const std::string& path);
+  const TrainerState& state() const { return state_; }
+  const TrainerOptions& options() const { return opts_; }
+
+ private:
+  void step_once();
+  void record_row();
+  void write_checkpoint();
+  void write_status(const std::string& state) const;
+  void log_line(const std::string& line) const;
+  void show_progress(bool force);
+
+  Env& env_;
+  Env& eval_env_;
+  Agent& agent_;
+  TrainerOptions opts_;
+  TrainerState state_;
+  // scratch buffers (no per-step allocation)
+  std::vector<float> action_, next_obs_, eval_actions_;
+  double session_start_ = 0.0, last_progress_ = 0.0, wall_at_session_start_ = 0.0;
+  int64_t steps_at_session_start_ = 0;
+  bool tty_ = false;
+};
+
+// SIGINT/SIGTERM set a flag the trainer polls every step (it then checkpoints and returns Interrupted).
+void install_signal_handlers();
+bool stop_requested();
+void clear_stop_request();
+
+}  // namespace finerl

@@ -1,0 +1,373 @@
+#include "finerl/train/trainer.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "finerl/core/error.hpp"
+#include "finerl/train/evaluate.hpp"
+
+namespace finerl {
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+ProgressMode parse_progress(const std::string& s) {
+  if (s == "auto") return ProgressMode::Auto;
+  if (s == "tty") return ProgressMode::Tty;
+  if (s == "plain") return ProgressMode::Plain;
+  return ProgressMode::None;
+}
+
+std::string human_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const auto t = static_cast<int64_t>(s);
+  if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, (t % 3600) / 60);
+  if (t >= 60) return fmt::format("{}m{:02}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+// Test hook: FINERL_ABORT_AT_STEP=N ends the process abruptly (like kill -9) right after env step N.
+int64_t abort_at_step() {
+  const char* v = std::getenv("FINERL_ABORT_AT_STEP");
+  return v ? std::atoll(v) : -1;
+}
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_stop_signal(int) {
+  g_stop = 1;
+}
+
+void accumulate(std::vector<std::pair<std::string, double>>& sums, const UpdateStats& s) {
+  for (const auto& [name, v] : s.values) {
+    auto it = std::find_if(sums.begin(), sums.end(), [&](const auto& p) { return p.first == name; });
+    if (it == sums.end())
+      sums.emplace_back(name, v);
+    else
+      it->second += v;
+  }
+}
+
+}  // namespace
+
+void install_signal_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+bool stop_requested() {
+  return g_stop != 0;
+}
+void clear_stop_request() {
+  g_stop = 0;
+}
+
+TrainerOptions TrainerOptions::from(const Config& c, const EnvSpec& spec,
+                                    const UpdateSchedule& agent_schedule) {
+  TrainerOptions o;
+  const int d = std::max(1, spec.time_divisor);
+  o.total_steps = c.get_int("train.steps", 100'000, Range::at_least(1));
+  // Papers' protocol: every 30000 env steps at d = 1 (x d); short classic-control tasks: every 2000 (x d).
+  const int64_t default_eval = (spec.max_episode_steps >= 1000 * d ? 30'000 : 2'000) * d;
+  o.eval_every = c.get_int("train.eval_every", default_eval, Range::non_negative());
+  o.eval_episodes = static_cast<int>(c.get_int("train.eval_episodes", 5, Range::closed(1, 1000)));
+  o.evaluate = c.get_bool("train.evaluate", true);
+  o.checkpoint_every = c.get_int("train.checkpoint_every", o.eval_every, Range::non_negative());
+  o.schedule.learning_starts =
+      c.get_int("train.learning_starts", agent_schedule.learning_starts, Range::non_negative());
+  o.schedule.update_every = c.get_int("train.update_every", agent_schedule.update_every, Range::at_least(1));
+  o.schedule.updates_per_call =
+      c.get_int("train.updates_per_call", agent_schedule.updates_per_call, Range::at_least(1));
+  o.hf_cutoff_hz = c.get_double("train.hf_cutoff_hz", 0.0, Range::non_negative());
+  o.progress = parse_progress(c.get_string("train.progress", "auto", {"auto", "tty", "plain", "none"}));
+  o.log_every_s = c.get_double("train.log_every_s", 30.0, Range::positive());
+  return o;
+}
+
+Trainer::Trainer(Env& env, Env& eval_env, Agent& agent, TrainerOptions opts)
+    : env_(env), eval_env_(eval_env), agent_(agent), opts_(std::move(opts)) {
+  const auto& spec = env_.spec();
+  if (eval_env_.spec().observation.dim() != spec.observation.dim() ||
+      eval_env_.spec().action.dim() != spec.action.dim())
+    throw UsageError("Trainer: the evaluation env does not match the training env");
+  state_.reset_rng = Rng::derive(opts_.seed, "trainer/env_reset");
+  state_.eval_rng = Rng::derive(opts_.seed, "trainer/eval_reset");
+  action_.assign(spec.action.dim(), 0.0f);
+  next_obs_.assign(spec.observation.dim(), 0.0f);
+  state_.obs.assign(spec.observation.dim(), 0.0f);
+  const int64_t max_len = spec.max_episode_steps > 0 ? spec.max_episode_steps : 1000;
+  eval_actions_.reserve(static_cast<size_t>(max_len) * spec.action.dim());
+  if (opts_.hf_cutoff_hz <= 0.0) {
+    opts_.hf_cutoff_hz = default_hf_cutoff_hz(spec);
+  }
+  tty_ = opts_.progress == ProgressMode::Tty ||
+         (opts_.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO));
+  if (opts_.progress == ProgressMode::None) tty_ = false;
+}
+
+void Trainer::step_once() {
+  if (!state_.in_episode) {
+    const auto o = env_.reset(state_.reset_rng.next_u64());
+    std::copy(o.begin(), o.end(), state_.obs.begin());
+    agent_.on_episode_start();
+    state_.in_episode = true;
+    state_.episode_return = 0.0;
+    state_.episode_length = 0;
+  }
+  agent_.act(state_.obs, /*explore=*/true, action_);
+  const StepResult r = env_.step(action_);
+  for (size_t i = 0; i < r.obs.size(); ++i) {
+    if (!std::isfinite(r.obs[i]))
+      throw EnvError(fmt::format("env {} returned a non-finite observation at env step {} (obs[{}] = {})",
+                                 env_.spec().id, state_.env_step + 1, i, r.obs[i]));
+    next_obs_[i] = r.obs[i];
+  }
+  agent_.observe(Transition{state_.obs, action_, r.reward, r.terminated, r.truncated, next_obs_});
+  ++state_.env_step;
+  state_.episode_return += r.reward;
+  ++state_.episode_length;
+  if (r.terminated || r.truncated) {
+    ++state_.episodes;
+    state_.train_return_sum += state_.episode_return;
+    ++state_.train_returns;
+    state_.in_episode = false;
+  } else {
+    std::swap(state_.obs, next_obs_);
+  }
+  const auto& sch = opts_.schedule;
+  if (state_.env_step >= sch.learning_starts && state_.env_step % sch.update_every == 0) {
+    for (int64_t k = 0; k < sch.updates_per_call; ++k) {
+      accumulate(state_.stat_sums, agent_.update());
+      ++state_.updates;
+      ++state_.stat_count;
+    }
+  }
+}
+
+void Trainer::record_row() {
+  MetricRow row;
+  row.env_step = state_.env_step;
+  row.physical_time = static_cast<double>(state_.env_step) * env_.spec().dt;
+  row.episodes = state_.episodes;
+  row.updates = state_.updates;
+  if (opts_.evaluate) {
+    const auto ev = evaluate_policy(eval_env_, agent_, opts_.eval_episodes, state_.eval_rng,
+                                    opts_.hf_cutoff_hz, eval_actions_);
+    row.eval_return_mean = ev.return_mean;
+    row.eval_return_std = ev.return_std;
+    row.eval_length_mean = ev.length_mean;
+    row.eval_success_rate = ev.success_rate;
+    row.action_smoothness = ev.smoothness;
+    row.action_hf_share = ev.hf_share;
+  } else {
+    row.eval_return_mean = row.eval_return_std = row.eval_length_mean = row.eval_success_rate = std::nan("");
+    row.action_smoothness = row.action_hf_share = std::nan("");
+  }
+  row.train_return_mean = state_.train_returns
+                              ? state_.train_return_sum / static_cast<double>(state_.train_returns)
+                              : std::nan("");
+  for (const auto& [name, sum] : state_.stat_sums)
+    row.stats.emplace_back(name, sum / static_cast<double>(std::max<int64_t>(1, state_.stat_count)));
+  const double elapsed = now_s() - session_start_;
+  row.wall_time_s = wall_at_session_start_ + elapsed;
+  row.steps_per_s =
+      elapsed > 0 ? static_cast<double>(state_.env_step - steps_at_session_start_) / elapsed : 0.0;
+  state_.train_return_sum = 0;
+  state_.train_returns = 0;
+  state_.stat_sums.clear();
+  state_.stat_count = 0;
+  ++state_.evaluations;
+  state_.metrics.add(row);
+  std::string stats;
+  for (const auto& [n, v] : row.stats) stats += fmt::format(" {}={:.4g}", n, v);
+  log_line(fmt::format("eval step={} return={:.2f}±{:.2f} len={:.0f} train_return={:.2f}{}", row.env_step,
+                       row.eval_return_mean, row.eval_return_std, row.eval_length_mean, row.train_return_mean,
+                       stats));
+  if (!opts_.out_dir.empty()) {
+    state_.metrics.write(opts_.out_dir);
+    if (opts_.evaluate && row.eval_return_mean > state_.best_eval) {
+      state_.best_eval = row.eval_return_mean;
+      Archive ar;
+      ar.put_string("meta/kind", "policy");
+      ar.put_string("meta/algo", opts_.algo);
+      ar.put_string("meta/env", opts_.env);
+      ar.put("meta/env_step", row.env_step);
+      ar.put("meta/eval_return", row.eval_return_mean);
+      agent_.save_policy(ar);
+      ar.write_file(opts_.out_dir + "/checkpoints/best.ckpt");
+    }
+  }
+}
+
+void Trainer::save_checkpoint(const std::string& path) const {
+  Archive ar;
+  ar.put_string("meta/kind", "checkpoint");
+  ar.put_string("meta/algo", opts_.algo);
+  ar.put_string("meta/env", opts_.env);
+  ar.put_string("meta/config", opts_.config_yaml);
+  ar.put<uint64_t>("meta/obs_dim", env_.spec().observation.dim());
+  ar.put<uint64_t>("meta/act_dim", env_.spec().action.dim());
+  const auto& s = state_;
+  for (const auto& [k, v] : {std::pair{"env_step", s.env_step},
+                             {"episodes", s.episodes},
+                             {"updates", s.updates},
+                             {"evaluations", s.evaluations},
+                             {"episode_length", s.episode_length},
+                             {"train_returns", s.train_returns},
+                             {"stat_count", s.stat_count}})
+    ar.put(std::string("trainer/") + k, v);
+  ar.put_rng("trainer/reset_rng", s.reset_rng);
+  ar.put_rng("trainer/eval_rng", s.eval_rng);
+  ar.put_vector("trainer/obs", s.obs);
+  ar.put<uint8_t>("trainer/in_episode", s.in_episode ? 1 : 0);
+  ar.put("trainer/episode_return", s.episode_return);
+  ar.put("trainer/train_return_sum", s.train_return_sum);
+  ar.put("trainer/best_eval", s.best_eval);
+  const double elapsed = session_start_ > 0 ? now_s() - session_start_ : 0.0;
+  ar.put("trainer/wall_time_s", wall_at_session_start_ + elapsed);
+  nlohmann::json names = nlohmann::json::array();
+  std::vector<double> sums;
+  for (const auto& [n, v] : s.stat_sums) names.push_back(n), sums.push_back(v);
+  ar.put_string("trainer/stat_names", names.dump());
+  ar.put_vector("trainer/stat_sums", sums);
+  s.metrics.save(ar, "trainer/metrics");
+  ar.put_vector("env/state", env_.get_state());
+  agent_.save(ar);
+  agent_.save_policy(ar);
+  ar.write_file(path);
+}
+
+void Trainer::load_checkpoint(const std::string& path) {
+  const Archive ar = Archive::read_file(path);
+  if (ar.get_string("meta/kind") != "checkpoint")
+    throw CheckpointError("'" + path +
+                          "' is a policy file, not a full checkpoint; it cannot resume training");
+  if (ar.get_string("meta/algo") != opts_.algo)
+    throw CheckpointError("checkpoint '" + path + "' is of algorithm '" + ar.get_string("meta/algo") +
+                          "', this run is '" + opts_.algo + "'");
+  if (ar.get_string("meta/env") != opts_.env)
+    throw CheckpointError("checkpoint '" + path + "' is of env '" + ar.get_string("meta/env") +
+                          "', this run is '" + opts_.env + "'");
+  if (ar.get<uint64_t>("meta/obs_dim") != env_.spec().observation.dim() ||
+      ar.get<uint64_t>("meta/act_dim") != env_.spec().action.dim())
+    throw CheckpointError("checkpoint '" + path + "' has different observation/action sizes than this env");
+  auto& s = state_;
+  s.env_step = ar.get<int64_t>("trainer/env_step");
+  s.episodes = ar.get<int64_t>("trainer/episodes");
+  s.updates = ar.get<int64_t>("trainer/updates");
+  s.evaluations = ar.get<int64_t>("trainer/evaluations");
+  s.episode_length = ar.get<int64_t>("trainer/episode_length");
+  s.train_returns = ar.get<int64_t>("trainer/train_returns");
+  s.stat_count = ar.get<int64_t>("trainer/stat_count");
+  ar.get_rng("trainer/reset_rng", s.reset_rng);
+  ar.get_rng("trainer/eval_rng", s.eval_rng);
+  ar.get_into<float>("trainer/obs", s.obs);
+  s.in_episode = ar.get<uint8_t>("trainer/in_episode") != 0;
+  s.episode_return = ar.get<double>("trainer/episode_return");
+  s.train_return_sum = ar.get<double>("trainer/train_return_sum");
+  s.best_eval = ar.get<double>("trainer/best_eval");
+  s.wall_time_s = ar.get<double>("trainer/wall_time_s");
+  const auto names = nlohmann::json::parse(ar.get_string("trainer/stat_names"));
+  const auto sums = ar.get_vector<double>("trainer/stat_sums");
+  if (names.size() != sums.size())
+    throw CheckpointError("checkpoint '" + path + "': inconsistent trainer stats");
+  s.stat_sums.clear();
+  for (size_t i = 0; i < sums.size(); ++i) s.stat_sums.emplace_back(names[i].get<std::string>(), sums[i]);
+  s.metrics.load(ar, "trainer/metrics");
+  const auto env_state = ar.get_vector<double>("env/state");
+  if (s.in_episode) env_.set_state(env_state);
+  agent_.load(ar);
+  wall_at_session_start_ = s.wall_time_s;
+}
+
+void Trainer::write_checkpoint() {
+  if (opts_.out_dir.empty()) return;
+  save_checkpoint(opts_.out_dir + "/checkpoints/latest.ckpt");
+  write_status(state_.env_step >= opts_.total_steps ? "finished" : "running");
+}
+
+void Trainer::write_status(const std::string& st) const {
+  if (opts_.out_dir.empty()) return;
+  nlohmann::ordered_json j = {{"state", st},
+                              {"env_step", state_.env_step},
+                              {"total_steps", opts_.total_steps},
+                              {"algo", opts_.algo},
+                              {"env", opts_.env}};
+  write_file_atomic(opts_.out_dir + "/status.json", j.dump(2) + "\n");
+}
+
+void Trainer::log_line(const std::string& line) const {
+  if (opts_.out_dir.empty() && opts_.progress == ProgressMode::None) return;
+  if (!opts_.out_dir.empty()) {
+    std::ofstream f(opts_.out_dir + "/log.txt", std::ios::app);
+    f << line << "\n";
+  }
+  if (opts_.progress != ProgressMode::None) {
+    if (tty_) std::fputs("\r\033[K", stderr);
+    std::fprintf(stderr, "[finerl] %s\n", line.c_str());
+  }
+}
+
+void Trainer::show_progress(bool force) {
+  if (opts_.progress == ProgressMode::None) return;
+  const double t = now_s();
+  const double interval = tty_ ? 0.25 : opts_.log_every_s;
+  if (!force && t - last_progress_ < interval) return;
+  last_progress_ = t;
+  const double elapsed = t - session_start_;
+  const double sps =
+      elapsed > 0 ? static_cast<double>(state_.env_step - steps_at_session_start_) / elapsed : 0;
+  const double eta = sps > 0 ? static_cast<double>(opts_.total_steps - state_.env_step) / sps : -1;
+  const auto& rows = state_.metrics.rows();
+  const std::string last_eval = rows.empty() ? "-" : fmt::format("{:.1f}", rows.back().eval_return_mean);
+  const std::string line = fmt::format(
+      "step {}/{} ({:.0f}%) | {:.0f} steps/s | last eval {} | ETA {}", state_.env_step, opts_.total_steps,
+      100.0 * static_cast<double>(state_.env_step) / opts_.total_steps, sps, last_eval, human_duration(eta));
+  if (tty_) {
+    std::fprintf(stderr, "\r\033[K[finerl] %s", line.c_str());
+    std::fflush(stderr);
+  } else {
+    log_line(line);
+  }
+}
+
+TrainOutcome Trainer::run() {
+  session_start_ = now_s();
+  last_progress_ = session_start_;
+  steps_at_session_start_ = state_.env_step;
+  const int64_t abort_step = abort_at_step();
+  if (!opts_.out_dir.empty()) write_status("running");
+  if (state_.evaluations == 0) record_row();  // evaluation at step 0
+  while (state_.env_step < opts_.total_steps) {
+    step_once();
+    if (state_.env_step == abort_step) std::_Exit(137);
+    if (opts_.eval_every > 0 && state_.env_step % opts_.eval_every == 0) record_row();
+    if (opts_.checkpoint_every > 0 && state_.env_step % opts_.checkpoint_every == 0) write_checkpoint();
+    if (stop_requested()) {
+      if (tty_) std::fputs("\n", stderr);
+      write_checkpoint();
+      write_status("interrupted");
+      log_line(fmt::format("interrupted at env step {}; checkpoint written; continue with --resume",
+                           state_.env_step));
+      return TrainOutcome::Interrupted;
+    }
+    show_progress(false);
+  }
+  const auto& rows = state_.metrics.rows();
+  if (rows.empty() || rows.back().env_step != state_.env_step) record_row();
+  if (tty_) std::fputs("\n", stderr);
+  write_checkpoint();
+  if (!opts_.out_dir.empty()) agent_.export_policy(opts_.out_dir + "/policy.pt");
+  write_status("finished");
+  return TrainOutcome::Finished;
+}
+
+}  // namespace finerl
