@@ -1,7 +1,8 @@
-// Baseline speed (docs/benchmarks-baselines.md): SAC update at batch 256 with 256-256 networks (obs 27, act 8, the
-// shapes of the reference measurement) next to the sgemm rate that bounds it, batch-1 acting, TD3/PPO/CDAU updates,
-// end-to-end SAC steps/s on Pendulum and HalfCheetah, and the wall time of SAC on Pendulum for 10k steps with 64-64
-// networks. Threads: FINERL_THREADS (default 2) via nn::configure_threads (torch 1 intra-op, BLAS = threads).
+// Baseline speed (docs/benchmarks-baselines.md): SAC update at batch 256 with 256-256 networks (obs 27, act
+// 8, the shapes of the reference measurement) next to the sgemm rate that bounds it, batch-1 acting,
+// TD3/PPO/CDAU updates, end-to-end SAC steps/s on Pendulum and HalfCheetah, and the wall time of SAC on
+// Pendulum for 10k steps with 64-64 networks. Threads: FINERL_THREADS (default 2) via nn::configure_threads
+// (torch 1 intra-op, BLAS = threads).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
@@ -45,9 +46,9 @@ void fill(Agent& agent, const EnvSpec& spec, int64_t n) {
   }
 }
 
-// FLOPs of one SAC update (multiply-add = 2): actor fwd (grad) + actor fwd (next, no grad) + actor bwd (2x fwd);
-// target critics fwd (2 nets); critics fwd + bwd (2 nets; bwd = 2x fwd); actor-loss critics fwd (2 nets) + bwd
-// through the critics' inputs only (1x fwd, first layer excluded: approximated as 1x).
+// FLOPs of one SAC update (multiply-add = 2): actor fwd (grad) + actor fwd (next, no grad) + actor bwd (2x
+// fwd); target critics fwd (2 nets); critics fwd + bwd (2 nets; bwd = 2x fwd); actor-loss critics fwd (2
+// nets) + bwd through the critics' inputs only (1x fwd, first layer excluded: approximated as 1x).
 double sac_update_flops(int64_t b, int64_t obs, int64_t act, int64_t h) {
   const double fa = 2.0 * b * (obs * h + h * h + h * 2 * act);
   const double fq = 2.0 * b * ((obs + act) * h + h * h + h);
@@ -150,7 +151,13 @@ void run_env(Env& env, Agent& agent, int64_t steps) {
 }
 
 void BM_SacEndToEnd(benchmark::State& st, const std::string& env_name) {
-  auto env = make_env(env_name);
+  std::unique_ptr<Env> env;
+  try {
+    env = make_env(env_name);
+  } catch (const std::exception& e) {
+    st.SkipWithError(e.what());
+    return;
+  }
   Config c;
   c.set("sac.learning_starts", "100");
   c.set("sac.buffer_size", "100000");
@@ -158,13 +165,16 @@ void BM_SacEndToEnd(benchmark::State& st, const std::string& env_name) {
   run_env(*env, *agent, 200);  // past learning start
   const int64_t chunk = 500;
   for (auto _ : st) run_env(*env, *agent, chunk);
-  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(chunk), benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(chunk), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK_CAPTURE(BM_SacEndToEnd, Pendulum, std::string("Pendulum"))->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_SacEndToEnd, HalfCheetah, std::string("HalfCheetah"))->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_SacEndToEnd, HalfCheetah, std::string("HalfCheetah"))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(3);
 
-// SAC on Pendulum, 10k steps, 64-64 networks, learning start 100 (the RLtools anchor: 2.4-2.8 s on this class of
-// machine); includes agent construction, excludes process start.
+// SAC on Pendulum, 10k steps, 64-64 networks, learning start 100 (the RLtools anchor: 2.4-2.8 s on this class
+// of machine); includes agent construction, excludes process start.
 void BM_SacPendulum10k64(benchmark::State& st) {
   for (auto _ : st) {
     auto env = make_env("Pendulum");

@@ -18,7 +18,8 @@ void reinit_mlp(nn::Mlp& m, at::Generator& gen) {
     auto& b = linears[i]->bias;
     const double fan_in = static_cast<double>(w.size(1));
     if (spec.init == nn::Init::TorchDefault) {
-      const double bound = 1.0 / std::sqrt(fan_in);  // kaiming_uniform(a = sqrt 5) and the bias rule of Linear
+      const double bound =
+          1.0 / std::sqrt(fan_in);  // kaiming_uniform(a = sqrt 5) and the bias rule of Linear
       w.uniform_(-bound, bound, gen);
       if (b.defined()) b.uniform_(-bound, bound, gen);
     } else {
@@ -36,12 +37,15 @@ nn::Mlp make_mlp(const nn::MlpSpec& spec, at::Generator& gen) {
   return m;
 }
 
-torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mean, const torch::Tensor& log_std) {
+torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mean,
+                                const torch::Tensor& log_std) {
   const auto z = (x - mean) * torch::exp(-log_std);
   return (-0.5 * z.pow(2) - log_std - 0.5 * kLog2Pi).sum(-1);
 }
 
-torch::Tensor gaussian_entropy(const torch::Tensor& log_std) { return (log_std + 0.5 * (kLog2Pi + 1.0)).sum(-1); }
+torch::Tensor gaussian_entropy(const torch::Tensor& log_std) {
+  return (log_std + 0.5 * (kLog2Pi + 1.0)).sum(-1);
+}
 
 torch::Tensor log1m_tanh_sq(const torch::Tensor& u) {
   return 2.0 * (std::log(2.0) - u - torch::nn::functional::softplus(-2.0 * u));
@@ -78,7 +82,8 @@ torch::Tensor TwinQImpl::head(const torch::Tensor& x) const {
   return spec_.negative ? torch::log_sigmoid(q) : q;
 }
 
-std::pair<torch::Tensor, torch::Tensor> TwinQImpl::forward(const torch::Tensor& obs, const torch::Tensor& act) {
+std::pair<torch::Tensor, torch::Tensor> TwinQImpl::forward(const torch::Tensor& obs,
+                                                           const torch::Tensor& act) {
   const auto x = torch::cat({obs, act}, 1);
   return {head(q1_->forward(x)), head(q2_->forward(x))};
 }

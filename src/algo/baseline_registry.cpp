@@ -9,12 +9,15 @@
 namespace finerl {
 std::vector<AgentFactoryEntry> baseline_agents() {
   return {
-      {"sac", "Soft Actor-Critic: tanh-Gaussian actor, twin critics, learned entropy temperature (SB3 defaults)",
+      {"sac",
+       "Soft Actor-Critic: tanh-Gaussian actor, twin critics, learned entropy temperature (SB3 defaults)",
        make_sac_agent},
       {"td3", "TD3: deterministic actor, twin critics, delayed actor updates, target policy smoothing",
        make_td3_agent},
-      {"ppo", "PPO (clip): GAE, value clipping, target-KL early stop, state-independent log-std", make_ppo_agent},
-      {"cdau", "Continuous Deep Advantage Updating (Tallec et al. 2019): V + dt A critic, OU noise in physical time",
+      {"ppo", "PPO (clip): GAE, value clipping, target-KL early stop, state-independent log-std",
+       make_ppo_agent},
+      {"cdau",
+       "Continuous Deep Advantage Updating (Tallec et al. 2019): V + dt A critic, OU noise in physical time",
        make_cdau_agent},
   };
 }

@@ -1,6 +1,7 @@
 // Continuous Deep Advantage Updating (Tallec et al. 2019, Alg. 2; ctallec/continuous-rl, acer_family.md §8).
-// Time is physical: dt is the control period, the discount per step is gamma^(1/d) (= gamma_phys^dt), the step
-// sizes are lr * dt, and exploration is an OU process in seconds, so the algorithm is invariant to the divisor d.
+// Time is physical: dt is the control period, the discount per step is gamma^(1/d) (= gamma_phys^dt), the
+// step sizes are lr * dt, and exploration is an OU process in seconds, so the algorithm is invariant to the
+// divisor d.
 //   act:    a = clip(pi(s) + xi, -1, 1), xi ~ OU(theta, sigma) advanced by dt; pi(s) = tanh(MLP(s))
 //   critic: A(s, a) = A~(s, a) - A~(s, pi(s))                      (advantage normalisation, pi detached)
 //           Q(s, a) = V(s) + dt A(s, a),  y = r + gamma_step (1 - done) V'(s')
@@ -110,7 +111,8 @@ UpdateStats CdauAgent::update() {
   {
     torch::NoGradGuard no_grad;
     auto& v_next_net = cfg_.tau < 1.0 ? value_target_ : value_;
-    y = cfg_.reward_scale * b.reward + (1.0 - b.terminal) * cfg_.gamma * v_next_net->forward(b.next_obs).squeeze(-1);
+    y = cfg_.reward_scale * b.reward +
+        (1.0 - b.terminal) * cfg_.gamma * v_next_net->forward(b.next_obs).squeeze(-1);
     pi_s = policy(b.obs);
   }
   const auto v = value_->forward(b.obs).squeeze(-1);
@@ -169,8 +171,12 @@ void CdauAgent::load(const Archive& ar) {
   state_.updates = ar.get<int64_t>("agent/updates");
 }
 
-void CdauAgent::save_policy(Archive& ar) const { nn::save_module(ar, "policy/actor", *actor_); }
-void CdauAgent::load_policy(const Archive& ar) { nn::load_module(ar, "policy/actor", *actor_); }
+void CdauAgent::save_policy(Archive& ar) const {
+  nn::save_module(ar, "policy/actor", *actor_);
+}
+void CdauAgent::load_policy(const Archive& ar) {
+  nn::load_module(ar, "policy/actor", *actor_);
+}
 bool CdauAgent::export_policy(const std::string& path) const {
   nn::export_module(*actor_, path);
   return true;

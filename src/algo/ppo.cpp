@@ -1,9 +1,11 @@
 // PPO-Clip (Schulman et al. 2017) with GAE (Schulman et al. 2016), as SB3's PPO:
 //   act:     a ~ N(mu(s), diag(exp(log_std))^2), state-independent log_std; the env gets clip(a, -1, 1)
 //   observe: the rollout stores (normalised) s, the raw a, r, s' (true next obs), terminated, episode end
-//   update:  V, V(s'), ln pi_old on the whole rollout in one batched pass; GAE(lambda); then `epochs` passes over
-//            random minibatches of the clipped surrogate (eq. 7) + clipped value loss, Adam with gradient-norm
-//            clipping; the iteration stops early when the minibatch approx KL exceeds 1.5 target_kl (SB3).
+//   update:  V, V(s'), ln pi_old on the whole rollout in one batched pass; GAE(lambda); then `epochs` passes
+//   over
+//            random minibatches of the clipped surrogate (eq. 7) + clipped value loss, Adam with
+//            gradient-norm clipping; the iteration stops early when the minibatch approx KL exceeds 1.5
+//            target_kl (SB3).
 #include "finerl/algo/ppo.hpp"
 
 #include <algorithm>
@@ -48,9 +50,10 @@ PpoConfig PpoConfig::from(const Config& c, const EnvSpec& spec) {
   return r;
 }
 
-void compute_gae(std::span<const float> reward, std::span<const float> value, std::span<const float> next_value,
-                 std::span<const uint8_t> terminated, std::span<const uint8_t> episode_end, double gamma,
-                 double lambda, std::span<float> advantage) {
+void compute_gae(std::span<const float> reward, std::span<const float> value,
+                 std::span<const float> next_value, std::span<const uint8_t> terminated,
+                 std::span<const uint8_t> episode_end, double gamma, double lambda,
+                 std::span<float> advantage) {
   double next_adv = 0.0;
   for (size_t k = reward.size(); k-- > 0;) {
     const double bootstrap = terminated[k] ? 0.0 : gamma * next_value[k];
@@ -94,9 +97,9 @@ void RunningMeanStd::load(const Archive& ar, const std::string& prefix) {
   count = ar.get<double>(prefix + "/count");
 }
 
-PpoLoss ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_prob, const torch::Tensor& advantage,
-                 const torch::Tensor& value, const torch::Tensor& old_value, const torch::Tensor& returns,
-                 double clip, double vf_clip) {
+PpoLoss ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_prob,
+                 const torch::Tensor& advantage, const torch::Tensor& value, const torch::Tensor& old_value,
+                 const torch::Tensor& returns, double clip, double vf_clip) {
   PpoLoss l;
   const auto log_ratio = log_prob - old_log_prob;
   const auto ratio = torch::exp(log_ratio);
@@ -208,7 +211,8 @@ UpdateStats PpoAgent::update() {
   const auto next_obs = torch::from_blob(roll_.next_obs.data(), {n, obs_dim_}, f);
   const auto act = torch::from_blob(roll_.action.data(), {n, act_dim_}, f);
 
-  // The behaviour policy is the current one (no update since collection): old densities and values in one pass.
+  // The behaviour policy is the current one (no update since collection): old densities and values in one
+  // pass.
   torch::Tensor old_log_prob, old_value, next_value;
   {
     torch::NoGradGuard no_grad;
@@ -230,21 +234,25 @@ UpdateStats PpoAgent::update() {
     for (int64_t start = 0; start < n; start += cfg_.minibatch) {
       const auto idx = perm.narrow(0, start, std::min(cfg_.minibatch, n - start));
       const auto o = obs.index_select(0, idx);
-      const auto log_prob = baseline::gaussian_log_prob(act.index_select(0, idx), actor_->forward(o), log_std_);
+      const auto log_prob =
+          baseline::gaussian_log_prob(act.index_select(0, idx), actor_->forward(o), log_std_);
       auto adv = advantage.index_select(0, idx);
       if (cfg_.normalize_advantage && adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
       const auto value = critic_->forward(o).squeeze(-1);
-      const auto l = ppo_loss(log_prob, old_log_prob.index_select(0, idx), adv, value,
-                              old_value.index_select(0, idx), returns.index_select(0, idx), cfg_.clip, cfg_.vf_clip);
+      const auto l =
+          ppo_loss(log_prob, old_log_prob.index_select(0, idx), adv, value, old_value.index_select(0, idx),
+                   returns.index_select(0, idx), cfg_.clip, cfg_.vf_clip);
       last_kl = l.approx_kl.item<double>();
       if (cfg_.target_kl > 0.0 && last_kl > 1.5 * cfg_.target_kl) {
         stop = true;  // SB3: checked before the step, the minibatch is not applied
         break;
       }
-      const auto loss = l.policy - cfg_.ent_coef * baseline::gaussian_entropy(log_std_) + cfg_.vf_coef * l.value;
+      const auto loss =
+          l.policy - cfg_.ent_coef * baseline::gaussian_entropy(log_std_) + cfg_.vf_coef * l.value;
       opt_->zero_grad();
       loss.backward();
-      if (cfg_.max_grad_norm > 0.0) torch::nn::utils::clip_grad_norm_(opt_->parameters(), cfg_.max_grad_norm);
+      if (cfg_.max_grad_norm > 0.0)
+        torch::nn::utils::clip_grad_norm_(opt_->param_groups()[0].params(), cfg_.max_grad_norm);
       opt_->step();
       pg_sum += l.policy.item<double>();
       v_sum += l.value.item<double>();

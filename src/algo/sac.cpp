@@ -32,7 +32,8 @@ SacConfig SacConfig::from(const Config& c, const EnvSpec& spec) {
   r.learning_starts = ts.steps(c.get_int("sac.learning_starts", r.learning_starts, Range::non_negative()));
   r.update_every = ts.steps(c.get_int("sac.update_every", r.update_every, Range::at_least(1)));
   r.gradient_steps = c.get_int("sac.gradient_steps", r.gradient_steps, Range::at_least(1));
-  r.target_update_interval = c.get_int("sac.target_update_interval", r.target_update_interval, Range::at_least(1));
+  r.target_update_interval =
+      c.get_int("sac.target_update_interval", r.target_update_interval, Range::at_least(1));
   const auto hidden = baseline::read_hidden(c, "sac.hidden", {256, 256});
   r.actor_hidden = baseline::read_hidden(c, "sac.actor_hidden", hidden);
   r.critic_hidden = baseline::read_hidden(c, "sac.critic_hidden", hidden);
@@ -41,7 +42,8 @@ SacConfig SacConfig::from(const Config& c, const EnvSpec& spec) {
   r.target_entropy =
       c.get_double("sac.target_entropy", -static_cast<double>(spec.action.dim()), Range::any());
   r.negative_critic = c.get_bool("sac.negative_critic", r.negative_critic);
-  r.random_action_prob = c.get_double("sac.random_action_prob", r.random_action_prob, Range::closed(0.0, 1.0));
+  r.random_action_prob =
+      c.get_double("sac.random_action_prob", r.random_action_prob, Range::closed(0.0, 1.0));
   r.random_warmup = c.get_bool("sac.random_warmup", r.random_warmup);
   r.reward_scale = c.get_double("sac.reward_scale", r.reward_scale, Range::positive());
   return r;
@@ -63,7 +65,11 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
   a.activation = nn::Activation::ReLU;
   a.init = nn::Init::TorchDefault;
   actor_ = baseline::make_mlp(a, gen_);
-  baseline::TwinQSpec q{obs_dim_, act_dim_, cfg_.critic_hidden, nn::Activation::ReLU, nn::Init::TorchDefault,
+  baseline::TwinQSpec q{obs_dim_,
+                        act_dim_,
+                        cfg_.critic_hidden,
+                        nn::Activation::ReLU,
+                        nn::Init::TorchDefault,
                         cfg_.negative_critic};
   critic_ = baseline::TwinQ(q, gen_);
   critic_target_ = baseline::TwinQ(q, gen_);
@@ -77,7 +83,9 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
   state_.replay = Rng::derive(seed, "sac/replay");
 }
 
-double SacAgent::alpha() const { return std::exp(log_alpha_.item<double>()); }
+double SacAgent::alpha() const {
+  return std::exp(log_alpha_.item<double>());
+}
 
 std::pair<torch::Tensor, torch::Tensor> SacAgent::mean_log_std(const torch::Tensor& obs) {
   auto out = actor_->forward(obs);
@@ -90,7 +98,8 @@ void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
   if (explore) {
     const bool warmup = cfg_.random_warmup && state_.steps < cfg_.learning_starts;
     if (warmup || (cfg_.random_action_prob > 0.0 && state_.explore.bernoulli(cfg_.random_action_prob))) {
-      for (int64_t i = 0; i < act_dim_; ++i) action[i] = static_cast<float>(state_.explore.uniform(-1.0, 1.0));
+      for (int64_t i = 0; i < act_dim_; ++i)
+        action[i] = static_cast<float>(state_.explore.uniform(-1.0, 1.0));
       return;
     }
   }
@@ -100,7 +109,8 @@ void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
   for (int64_t i = 0; i < act_dim_; ++i) {
     double u = p[i];
     if (explore) {
-      const double log_std = std::clamp(static_cast<double>(p[act_dim_ + i]), cfg_.log_std_min, cfg_.log_std_max);
+      const double log_std =
+          std::clamp(static_cast<double>(p[act_dim_ + i]), cfg_.log_std_min, cfg_.log_std_max);
       u += std::exp(log_std) * state_.explore.normal();
     }
     action[i] = static_cast<float>(std::tanh(u));
@@ -157,7 +167,8 @@ UpdateStats SacAgent::update() {
   baseline::set_requires_grad(*critic_, true);
 
   // 5. Targets.
-  if (++state_.updates % cfg_.target_update_interval == 0) nn::polyak_update(*critic_target_, *critic_, cfg_.tau);
+  if (++state_.updates % cfg_.target_update_interval == 0)
+    nn::polyak_update(*critic_target_, *critic_, cfg_.tau);
 
   stats.add("critic_loss", critic_loss.item<double>());
   stats.add("actor_loss", actor_loss.item<double>());
@@ -207,8 +218,12 @@ void SacAgent::load(const Archive& ar) {
   state_.updates = ar.get<int64_t>("agent/updates");
 }
 
-void SacAgent::save_policy(Archive& ar) const { nn::save_module(ar, "policy/actor", *actor_); }
-void SacAgent::load_policy(const Archive& ar) { nn::load_module(ar, "policy/actor", *actor_); }
+void SacAgent::save_policy(Archive& ar) const {
+  nn::save_module(ar, "policy/actor", *actor_);
+}
+void SacAgent::load_policy(const Archive& ar) {
+  nn::load_module(ar, "policy/actor", *actor_);
+}
 
 bool SacAgent::export_policy(const std::string& path) const {
   nn::export_module(*actor_, path);

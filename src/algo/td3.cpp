@@ -161,8 +161,12 @@ void Td3Agent::load(const Archive& ar) {
   state_.last_actor_loss = ar.get<double>("agent/last_actor_loss");
 }
 
-void Td3Agent::save_policy(Archive& ar) const { nn::save_module(ar, "policy/actor", *actor_); }
-void Td3Agent::load_policy(const Archive& ar) { nn::load_module(ar, "policy/actor", *actor_); }
+void Td3Agent::save_policy(Archive& ar) const {
+  nn::save_module(ar, "policy/actor", *actor_);
+}
+void Td3Agent::load_policy(const Archive& ar) {
+  nn::load_module(ar, "policy/actor", *actor_);
+}
 bool Td3Agent::export_policy(const std::string& path) const {
   nn::export_module(*actor_, path);
   return true;

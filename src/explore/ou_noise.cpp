@@ -19,7 +19,9 @@ void OuSpec::validate() const {
                       " is out of range for the Euler step: must be < 2 (the recursion diverges otherwise)");
 }
 
-double OuSpec::stationary_std() const { return sigma / std::sqrt(2.0 * theta); }
+double OuSpec::stationary_std() const {
+  return sigma / std::sqrt(2.0 * theta);
+}
 
 OuNoise::OuNoise(const OuSpec& spec) : spec_(spec) {
   spec_.validate();
@@ -44,7 +46,9 @@ std::span<const double> OuNoise::step(Rng& rng) {
   return state_.x;
 }
 
-void OuNoise::save(Archive& ar, const std::string& prefix) const { ar.put_vector(prefix + "/x", state_.x); }
+void OuNoise::save(Archive& ar, const std::string& prefix) const {
+  ar.put_vector(prefix + "/x", state_.x);
+}
 
 void OuNoise::load(const Archive& ar, const std::string& prefix) {
   auto x = ar.get_vector<double>(prefix + "/x");

@@ -1,7 +1,7 @@
 #pragma once
-// A minimal train/eval loop for the baseline tests, with the Trainer's call order (act -> env.step -> observe ->
-// update when step >= learning_starts and step % update_every == 0). Kept here so the tests depend on env + algo
-// only.
+// A minimal train/eval loop for the baseline tests, with the Trainer's call order (act -> env.step -> observe
+// -> update when step >= learning_starts and step % update_every == 0). Kept here so the tests depend on env
+// + algo only.
 #include <cmath>
 #include <vector>
 
@@ -21,8 +21,13 @@ struct Loop {
   int64_t step = 0;
 
   Loop(Env& e, Agent& a, uint64_t seed)
-      : env(e), agent(a), sch(a.schedule()), seeds(seed), obs(e.spec().observation.dim()),
-        next(e.spec().observation.dim()), act(e.spec().action.dim()) {}
+      : env(e),
+        agent(a),
+        sch(a.schedule()),
+        seeds(seed),
+        obs(e.spec().observation.dim()),
+        next(e.spec().observation.dim()),
+        act(e.spec().action.dim()) {}
 
   // Runs n env steps; appends every action and every update's stats when the logs are given.
   void run(int64_t n, std::vector<float>* actions = nullptr, std::vector<UpdateStats>* stats = nullptr) {

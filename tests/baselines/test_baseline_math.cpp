@@ -34,13 +34,14 @@ TEST(TanhGaussian, LogProbMatchesClosedForm) {
   const auto L = torch::tensor({std::log(s[0]), std::log(s[1])}, torch::kFloat64).unsqueeze(0);
   EXPECT_NEAR(tanh_gaussian_log_prob(U, M, L).item<double>(), want, 1e-10);
   // Large |u| stays finite in float (the naive ln(1 - tanh^2) gives -inf at u = 12).
-  const auto big = tanh_gaussian_log_prob(torch::full({1, 1}, 12.0f), torch::zeros({1, 1}), torch::zeros({1, 1}));
+  const auto big =
+      tanh_gaussian_log_prob(torch::full({1, 1}, 12.0f), torch::zeros({1, 1}), torch::zeros({1, 1}));
   EXPECT_TRUE(std::isfinite(big.item<double>()));
 }
 
 TEST(TanhGaussian, DensityIntegratesToOneAndMatchesMonteCarlo) {
-  // 1-d: integrate exp(ln pi(a)) over a in (-1, 1) on a fine grid (in u, da = (1 - a^2) du) and compare the MC mean
-  // of sampled actions with the quadrature mean.
+  // 1-d: integrate exp(ln pi(a)) over a in (-1, 1) on a fine grid (in u, da = (1 - a^2) du) and compare the
+  // MC mean of sampled actions with the quadrature mean.
   const double m = 0.4, log_s = std::log(0.8);
   const int n = 20001;
   const auto u = torch::linspace(-8.0, 8.0, n, torch::kFloat64).unsqueeze(1);
@@ -74,15 +75,17 @@ TEST(Gaussian, LogProbAndEntropy) {
   const auto x = torch::tensor({{1.0, 2.0}}, torch::kFloat64);
   const auto mu = torch::tensor({{0.5, 3.0}}, torch::kFloat64);
   const auto ls = torch::tensor({{0.0, std::log(2.0)}}, torch::kFloat64);
-  const double want = -0.5 * 0.25 - 0.5 * std::log(2 * M_PI) + (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI));
+  const double want =
+      -0.5 * 0.25 - 0.5 * std::log(2 * M_PI) + (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI));
   EXPECT_NEAR(gaussian_log_prob(x, mu, ls).item<double>(), want, 1e-12);
   const double h = 0.5 * std::log(2 * M_PI * M_E) * 2 + std::log(2.0);
   EXPECT_NEAR(baseline::gaussian_entropy(ls).item<double>(), h, 1e-12);
 }
 
 TEST(Gae, HandComputedWithTruncationAndTerminal) {
-  // Steps 0,1 form an episode cut by the time limit after step 1 (bootstrap from V(final obs) = next_value[1]);
-  // steps 2,3 form an episode ending in a true terminal at step 3; step 4 is the rollout's last step (bootstrap).
+  // Steps 0,1 form an episode cut by the time limit after step 1 (bootstrap from V(final obs) =
+  // next_value[1]); steps 2,3 form an episode ending in a true terminal at step 3; step 4 is the rollout's
+  // last step (bootstrap).
   const double g = 0.9, l = 0.8;
   const std::vector<float> r = {1, 2, 3, 4, 5}, v = {0.5f, 1.0f, 1.5f, 2.0f, 2.5f};
   const std::vector<float> vn = {1.0f, 7.0f, 2.0f, 99.0f, 3.0f};  // next_value[3] must be ignored (terminal)
@@ -125,7 +128,8 @@ TEST(PpoLoss, ClippedObjectiveTinyCase) {
   for (double x : {0.5, -0.5, 0.1, -0.7}) kl += (std::exp(x) - 1) - x;
   EXPECT_NEAR(l.approx_kl.item<double>(), kl / 4, 1e-12);
   // Without value clipping: plain 1/2 MSE.
-  EXPECT_NEAR(ppo_loss(lp, lp_old, adv, v, v_old, ret, 0.2, 0.0).value.item<double>(), 0.5 * (4 + 25 + 1) / 4, 1e-12);
+  EXPECT_NEAR(ppo_loss(lp, lp_old, adv, v, v_old, ret, 0.2, 0.0).value.item<double>(), 0.5 * (4 + 25 + 1) / 4,
+              1e-12);
   // Gradient of the clipped branch is zero: the first sample's ratio is clipped, so d loss / d lp[0] = 0.
   auto lpg = lp.clone().requires_grad_(true);
   ppo_loss(lpg, lp_old, adv, v, v_old, ret, 0.2, 2.0).policy.backward();
@@ -196,8 +200,8 @@ TEST(RunningMeanStd, MatchesBatchStatistics) {
   EXPECT_EQ(out[1], 10.0f);  // clipped
 }
 
-// OU in physical time: from x = 0, after T = 2 s (theta T = 15) the law is N(0, sigma^2 / (2 theta)) up to e^-30;
-// sampled over many independent chains the variance must match whatever dt is.
+// OU in physical time: from x = 0, after T = 2 s (theta T = 15) the law is N(0, sigma^2 / (2 theta)) up to
+// e^-30; sampled over many independent chains the variance must match whatever dt is.
 double ou_variance_after(double dt, bool euler, double seconds, int chains, double* lag_corr) {
   OuSpec spec{1, 7.5, 1.5, dt, euler};
   OuNoise ou(spec);
@@ -230,8 +234,8 @@ TEST(OuNoise, StationaryVarianceAndCorrelationInPhysicalTime) {
     EXPECT_NEAR(v, want, tol) << "dt = " << dt;
     EXPECT_NEAR(corr, std::exp(-7.5 * 0.1), 0.03) << "dt = " << dt;  // e^{-theta tau}, tau = 0.1 s
   }
-  // The Euler step (CDAU code) has stationary variance sigma^2 / (2 theta - theta^2 dt): 23% too large at 0.05 s,
-  // so the variance test above would catch it.
+  // The Euler step (CDAU code) has stationary variance sigma^2 / (2 theta - theta^2 dt): 23% too large at
+  // 0.05 s, so the variance test above would catch it.
   double corr = 0;
   const double ve = ou_variance_after(0.05, true, 2.0, chains, &corr);
   EXPECT_NEAR(ve, 1.5 * 1.5 / (2 * 7.5 - 7.5 * 7.5 * 0.05), tol);

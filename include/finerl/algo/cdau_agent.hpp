@@ -16,7 +16,9 @@ class CdauAgent final : public Agent {
  public:
   CdauAgent(const EnvSpec& spec, const CdauConfig& cfg, uint64_t seed);
   std::string name() const override { return "cdau"; }
-  UpdateSchedule schedule() const override { return {cfg_.learning_starts, cfg_.update_every, cfg_.gradient_steps}; }
+  UpdateSchedule schedule() const override {
+    return {cfg_.learning_starts, cfg_.update_every, cfg_.gradient_steps};
+  }
   void act(std::span<const float> obs, bool explore, std::span<float> action) override;
   void observe(const Transition& t) override;
   void on_episode_start() override { ou_.reset(state_.explore); }

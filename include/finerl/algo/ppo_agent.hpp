@@ -11,14 +11,14 @@
 namespace finerl {
 
 struct PpoLoss {
-  torch::Tensor policy;     // -E min(rho A, clip(rho, 1-eps, 1+eps) A)              (PPO paper, eq. 7)
-  torch::Tensor value;      // 1/2 E max((V - R)^2, (V_old + clip(V - V_old, -c, c) - R)^2), or 1/2 E (V - R)^2
+  torch::Tensor policy;  // -E min(rho A, clip(rho, 1-eps, 1+eps) A)              (PPO paper, eq. 7)
+  torch::Tensor value;   // 1/2 E max((V - R)^2, (V_old + clip(V - V_old, -c, c) - R)^2), or 1/2 E (V - R)^2
   torch::Tensor approx_kl;  // E[(rho - 1) - ln rho]  (no gradient)
   torch::Tensor clip_frac;  // share of |rho - 1| > eps  (no gradient)
 };
-PpoLoss ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_prob, const torch::Tensor& advantage,
-                 const torch::Tensor& value, const torch::Tensor& old_value, const torch::Tensor& returns,
-                 double clip, double vf_clip);
+PpoLoss ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_prob,
+                 const torch::Tensor& advantage, const torch::Tensor& value, const torch::Tensor& old_value,
+                 const torch::Tensor& returns, double clip, double vf_clip);
 
 class PpoAgent final : public Agent {
  public:

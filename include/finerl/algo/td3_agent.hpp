@@ -15,7 +15,9 @@ class Td3Agent final : public Agent {
  public:
   Td3Agent(const EnvSpec& spec, const Td3Config& cfg, uint64_t seed);
   std::string name() const override { return "td3"; }
-  UpdateSchedule schedule() const override { return {cfg_.learning_starts, cfg_.update_every, cfg_.gradient_steps}; }
+  UpdateSchedule schedule() const override {
+    return {cfg_.learning_starts, cfg_.update_every, cfg_.gradient_steps};
+  }
   void act(std::span<const float> obs, bool explore, std::span<float> action) override;
   void observe(const Transition& t) override;
   void on_episode_start() override {}

@@ -3,7 +3,8 @@
 //   dx = -theta x dt + sigma dW.
 // The stationary law is N(0, sigma^2 / (2 theta)) per dimension, independent of the control period, so the
 // noise looks the same in seconds whatever the time divisor d. Two discretisations of one step of length dt:
-//  * exact (default): x <- e^{-theta dt} x + sigma sqrt((1 - e^{-2 theta dt}) / (2 theta)) eps; its stationary
+//  * exact (default): x <- e^{-theta dt} x + sigma sqrt((1 - e^{-2 theta dt}) / (2 theta)) eps; its
+//  stationary
 //    variance is exactly sigma^2 / (2 theta) for every dt;
 //  * euler (Tallec et al.'s code): x <- (1 - theta dt) x + sigma sqrt(dt) eps; stationary variance
 //    sigma^2 / (2 theta - theta^2 dt), close to the exact one only for theta dt << 1.
@@ -21,18 +22,18 @@ namespace finerl {
 
 struct OuSpec {
   size_t dim = 1;
-  double theta = 7.5;  // mean-reversion rate, 1/s
-  double sigma = 1.5;  // diffusion, units / sqrt(s)
-  double dt = 0.05;    // step length, s (the env's control period)
-  bool euler = false;  // Euler-Maruyama step (CDAU code) instead of the exact one
-  void validate() const;  // ConfigError naming the field
+  double theta = 7.5;             // mean-reversion rate, 1/s
+  double sigma = 1.5;             // diffusion, units / sqrt(s)
+  double dt = 0.05;               // step length, s (the env's control period)
+  bool euler = false;             // Euler-Maruyama step (CDAU code) instead of the exact one
+  void validate() const;          // ConfigError naming the field
   double stationary_std() const;  // sqrt(sigma^2 / (2 theta)), the continuous-time value
 };
 
 class OuNoise {
  public:
   explicit OuNoise(const OuSpec& spec);
-  void reset(Rng& rng);                 // x ~ N(0, sigma^2 / (2 theta)) per dimension
+  void reset(Rng& rng);                    // x ~ N(0, sigma^2 / (2 theta)) per dimension
   std::span<const double> step(Rng& rng);  // advances by dt and returns the new x
   std::span<const double> value() const { return state_.x; }
   const OuSpec& spec() const { return spec_; }
