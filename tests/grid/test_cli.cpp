@@ -145,21 +145,21 @@ TEST(Cli, GridRunsSkipsAndReports) {
 }
 
 TEST(Cli, InterruptedGridResumesToTheSameMetrics) {
-  // One long cell (--scale 400: 800k steps, eval every 200k): SIGINT the grid mid-run, rerun it, and compare
-  // the metrics with an uninterrupted run of the same cell.
+  // One long cell (--scale 5000: 1e7 random-agent steps, about 3 s; eval every 2.5e6): SIGINT the grid
+  // mid-run, rerun it, and compare the metrics with an uninterrupted run of the same cell.
   const fs::path out = temp_dir("resume"), ref = temp_dir("resume_ref");
-  const std::string cmd_tail = " grid --plan " + plan() + " --cell 0 --scale 400 --threads 1 --out ";
+  const std::string cmd_tail = " grid --plan " + plan() + " --cell 0 --scale 5000 --threads 1 --out ";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string o = out.string(), pl = plan();
-    ::execl(kExe.c_str(), kExe.c_str(), "grid", "--plan", pl.c_str(), "--cell", "0", "--scale", "400",
+    ::execl(kExe.c_str(), kExe.c_str(), "grid", "--plan", pl.c_str(), "--cell", "0", "--scale", "5000",
             "--threads", "1", "--out", o.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const fs::path run = out / "Pendulum-d1-random-s0";
   const auto t0 = std::chrono::steady_clock::now();
-  // Wait for the first post-start evaluation row (header + step 0 + step 200000).
+  // Wait for the first post-start evaluation row (header + step 0 + step 2500000).
   while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
     if (fs::exists(run / "metrics.csv")) {
       const std::string m = slurp(run / "metrics.csv");
