@@ -2,6 +2,7 @@
 // one frame as PNG. Frames are rendered offscreen (OSMesa) every `stride` env steps so that the video plays
 // in real time at no more than --fps frames per second, whatever the time divisor.
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -56,6 +57,8 @@ int run_render(const RenderArgs& a) {
   const double video_fps = 1.0 / (dt * stride);  // real-time playback
   const int frame_step = static_cast<int>(std::lround(a.frame_time / dt));
 
+  // If ffmpeg dies, a write to its pipe must fail with an error message, not kill the process with SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
   std::optional<VideoWriter> video;
   if (!a.out.empty()) video.emplace(a.out, video_fps);
   Rng seeds = Rng::derive(static_cast<uint64_t>(a.seed), "render-cli");
