@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "finerl/algo/presets.hpp"
 #include "finerl/algo/registry.hpp"
 #include "finerl/env/env.hpp"
 
@@ -19,7 +20,9 @@ const CommandRegistrar reg{{"list", "List registered envs, algorithms or presets
                                   for (const auto& a : list_agents())
                                     std::printf("%-12s %s\n", a.name.c_str(), a.description.c_str());
                                 } else {
-                                  std::printf("(no presets yet)\n");
+                                  for (const auto& p : list_presets())
+                                    std::printf("%-28s %-11s %s\n", p.name.c_str(), p.algo.c_str(),
+                                                p.description.c_str());
                                 }
                                 return 0;
                               });

@@ -54,6 +54,8 @@ void prepare_out_dir(const fs::path& dir, bool force) {
 }
 
 int run_train(const TrainArgs& a) {
+  install_signal_handlers();  // first: a Ctrl-C during setup stops the run at its first step, with a
+                              // checkpoint
   Config cfg;
   fs::path out;
   const bool resume = !a.resume.empty();
@@ -115,7 +117,6 @@ int run_train(const TrainArgs& a) {
   } else if (resume) {
     std::fprintf(stderr, "[finerl] %s has no checkpoint yet; starting it from the beginning\n", out.c_str());
   }
-  install_signal_handlers();
   const auto outcome = trainer.run();
   if (outcome == TrainOutcome::Interrupted) return 130;
   std::fprintf(stderr, "[finerl] finished: %s\n", out.c_str());

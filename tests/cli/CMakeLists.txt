@@ -1,0 +1,7 @@
+# CLI-level tests: bad input (clear message, exit code, nothing overwritten), resume after kill -9, determinism,
+# and a find_package(finerl) consumer built against an installed tree.
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:finerl>)
+set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600)
+add_test(NAME cli_install_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+set_tests_properties(cli_install_consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

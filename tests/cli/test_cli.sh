@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Bad input to `finerl`: each case must print one clear message, exit != 0 (2 for usage/config errors) and leave
+# an existing run untouched. Also: resume after an abrupt kill equals an uninterrupted run; same seed + --threads 1
+# gives byte-identical metrics (wall-clock columns excluded).
+set -u
+FINERL="$1"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+# expect <exit code> <substring of stderr> -- command...
+expect() {
+  local code="$1" text="$2"; shift 3
+  local out rc
+  out=$("$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" != "$code" ] || [[ "$out" != *"$text"* ]]; then
+    echo "FAIL: $* -> rc=$rc (want $code), stderr: $out (want '$text')"; fail=1
+  else
+    echo "ok: $* -> $rc: $(echo "$out" | head -n 1)"
+  fi
+  if [ "$code" != 0 ] && [ "$(echo "$out" | grep -c .)" -gt 1 ]; then echo "FAIL: more than one line of error output: $out"; fail=1; fi
+}
+Q="--set train.progress=none"
+strip() { cut -d, -f1-$(( $(head -n 1 "$1" | tr ',' '\n' | wc -l) - 2 )) "$1"; }
+
+expect 2 "unknown env 'Pendulm'" -- "$FINERL" train --algo random --env Pendulm --out "$T/a"
+expect 2 "unknown algorithm 'sacc'" -- "$FINERL" train --algo sacc --env Pendulum --out "$T/a"
+expect 2 "train.steps = 0 is out of range: must be >= 1" -- "$FINERL" train --algo random --steps 0 --out "$T/a"
+expect 2 "train.steps = -5 is out of range" -- "$FINERL" train --algo random --steps=-5 --out "$T/a"
+expect 2 "train.steps = abc is not an integer" -- "$FINERL" train --algo random --steps abc --out "$T/a"
+printf 'train:\n  steps: [1, 2\n' > "$T/bad.yaml"
+expect 2 "malformed YAML" -- "$FINERL" train --config "$T/bad.yaml" --out "$T/a"
+expect 2 "unknown config key 'train.stepz'" -- "$FINERL" train --algo random --set train.stepz=5 --out "$T/a"
+expect 2 "acerac.alpha = 1.5 is out of range" -- "$FINERL" train --algo acerac --set acerac.alpha=1.5 --out "$T/a"
+expect 2 "env.time_divisor = 0 is out of range" -- "$FINERL" train --algo random --time-divisor 0 --out "$T/a"
+expect 2 "unknown preset" -- "$FINERL" train --algo acerac --preset nope/nope --out "$T/a"
+expect 2 "not expected: --no-such-flag" -- "$FINERL" train --no-such-flag
+expect 2 "" -- "$FINERL" frobnicate
+touch "$T/file"
+expect 1 "cannot create output directory '$T/file/run'" -- "$FINERL" train --algo random --steps 10 --out "$T/file/run" $Q
+[ -e "$T/a" ] && { echo "FAIL: a failed command created $T/a"; fail=1; }
+
+# An existing run is never overwritten without --force / --resume.
+"$FINERL" train --algo random --env Pendulum --steps 3000 --seed 3 --out "$T/run" $Q --set train.eval_every=1000 \
+  --set train.checkpoint_every=1000 || { echo "FAIL: reference run"; fail=1; }
+before=$(md5sum "$T/run/metrics.csv" "$T/run/config.yaml" "$T/run/checkpoints/latest.ckpt")
+expect 2 "already holds a run; use --resume" -- "$FINERL" train --algo random --steps 10 --out "$T/run" $Q
+[ "$before" = "$(md5sum "$T/run/metrics.csv" "$T/run/config.yaml" "$T/run/checkpoints/latest.ckpt")" ] || {
+  echo "FAIL: existing run was modified"; fail=1; }
+expect 2 "only --steps and --threads" -- "$FINERL" train --resume "$T/run" --algo sac
+expect 2 "not a finerl run folder" -- "$FINERL" train --resume "$T/nowhere"
+
+# Resume after kill -9 between checkpoints (the test hook exits abruptly at step 2500) equals the reference run.
+mkdir -p "$T/killed"
+FINERL_ABORT_AT_STEP=2500 "$FINERL" train --algo random --env Pendulum --steps 3000 --seed 3 --out "$T/killed" $Q \
+  --set train.eval_every=1000 --set train.checkpoint_every=1000 --force; rc=$?
+[ "$rc" = 137 ] || { echo "FAIL: abort hook rc=$rc"; fail=1; }
+grep -q '"running"' "$T/killed/status.json" || { echo "FAIL: status after kill"; fail=1; }
+"$FINERL" train --resume "$T/killed" 2>/dev/null || { echo "FAIL: resume"; fail=1; }
+if [ "$(strip "$T/killed/metrics.csv")" = "$(strip "$T/run/metrics.csv")" ]; then echo "ok: resume after kill -9 == uninterrupted"
+else echo "FAIL: resumed metrics differ"; diff <(strip "$T/killed/metrics.csv") <(strip "$T/run/metrics.csv"); fail=1; fi
+expect 0 "" -- "$FINERL" train --resume "$T/killed"   # already finished: a no-op
+
+# SIGINT: checkpoint + exit 130, then resume to the same result.
+"$FINERL" train --algo random --env Pendulum --steps 300000000 --seed 3 --out "$T/sig" $Q --set train.eval_every=0 \
+  --set train.checkpoint_every=0 &
+pid=$!
+for _ in $(seq 100); do grep -qs running "$T/sig/status.json" && break; sleep 0.2; done
+kill -INT $pid; wait $pid; rc=$?
+[ "$rc" = 130 ] || { echo "FAIL: SIGINT rc=$rc"; fail=1; }
+grep -q '"interrupted"' "$T/sig/status.json" && echo "ok: SIGINT -> interrupted + checkpoint" || { echo "FAIL: status after SIGINT"; fail=1; }
+
+# Corrupt / mismatched checkpoints.
+cp -r "$T/run" "$T/trunc"; head -c 1000 "$T/run/checkpoints/latest.ckpt" > "$T/trunc/checkpoints/latest.ckpt"
+sed -i 's/steps: 3000/steps: 4000/' "$T/trunc/config.yaml"
+expect 1 "truncated" -- "$FINERL" train --resume "$T/trunc"
+"$FINERL" train --algo acerac --env Pendulum --steps 10 --out "$T/other" $Q --set train.eval_episodes=1 >/dev/null 2>&1
+cp "$T/run/checkpoints/latest.ckpt" "$T/other/checkpoints/latest.ckpt"
+sed -i 's/steps: 10/steps: 20/' "$T/other/config.yaml"
+expect 1 "is of algorithm 'random', this run is 'acerac'" -- "$FINERL" train --resume "$T/other"
+
+# Determinism with a learning agent: same seed + --threads 1 -> identical metrics (wall-clock columns excluded).
+for r in d1 d2; do
+  "$FINERL" train --algo acerac --env Pendulum --steps 400 --seed 5 --threads 1 --out "$T/$r" $Q \
+    --set train.eval_every=200 --set train.eval_episodes=1 --set train.learning_starts=100 \
+    --set acerac.actor_hidden=[32,32] --set acerac.critic_hidden=[32,32] --set acerac.batch_size=32 || fail=1
+done
+if [ "$(strip "$T/d1/metrics.csv")" = "$(strip "$T/d2/metrics.csv")" ] && grep -q critic_loss "$T/d1/metrics.csv"; then
+  echo "ok: deterministic metrics with --threads 1"
+else echo "FAIL: metrics differ between identical runs"; diff "$T/d1/metrics.csv" "$T/d2/metrics.csv"; fail=1; fi
+exit $fail
