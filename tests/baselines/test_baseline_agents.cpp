@@ -122,6 +122,36 @@ TEST_P(Baseline, ConfigErrorsNameTheKey) {
 
 INSTANTIATE_TEST_SUITE_P(All, Baseline, ::testing::Values("sac", "td3", "ppo", "cdau"));
 
+TEST(SacOptions, FixedAlphaRandomActionsNegativeCritic) {
+  auto env = make_env("Pendulum");
+  Config c = small_config("sac");
+  c.set("sac.auto_alpha", "false");
+  c.set("sac.alpha", "0.2");
+  c.set("sac.negative_critic", "true");
+  c.set("sac.random_action_prob", "1");
+  c.set_list("sac.actor_hidden", {"8"});
+  c.set_list("sac.critic_hidden", {"24", "24"});
+  auto agent = make("sac", env->spec(), c, 4);
+  test::Loop loop(*env, *agent, 1);
+  std::vector<float> acts;
+  std::vector<UpdateStats> stats;
+  loop.run(400, &acts, &stats);
+  ASSERT_FALSE(stats.empty());
+  for (const auto& st : stats) {
+    EXPECT_NEAR(test::stat(st, "alpha"), 0.2, 1e-6);  // fixed: never learned
+    EXPECT_TRUE(std::isnan(test::stat(st, "alpha_loss")));
+    EXPECT_LE(test::stat(st, "q_mean"), 0.0);  // LogSigmoid head
+  }
+  // random_action_prob = 1: every behaviour action is uniform in [-1, 1] (mean ~0, variance ~1/3).
+  double m = 0, v = 0;
+  for (float a : acts) m += a;
+  m /= static_cast<double>(acts.size());
+  for (float a : acts) v += (a - m) * (a - m);
+  v /= static_cast<double>(acts.size());
+  EXPECT_NEAR(m, 0.0, 0.1);
+  EXPECT_NEAR(v, 1.0 / 3.0, 0.05);
+}
+
 // ---- smoke runs: finite losses and improvement for a fixed seed ----
 
 struct Smoke {
