@@ -12,7 +12,7 @@ file(GLOB FINERL_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 finerl_library(finerl_algo_acer ALIAS algo_acer SOURCES ${FINERL_ACER_SOURCES}
   DEPS finerl_nn finerl_replay finerl_explore finerl_env)
 finerl_library(finerl_algo_baselines ALIAS algo_baselines SOURCES ${FINERL_BASELINE_SOURCES}
-  DEPS finerl_nn finerl_replay finerl_explore finerl_env finerl_algo_acer)
+  DEPS finerl_nn finerl_replay finerl_explore finerl_env)
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp
   DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines)
 
