@@ -1,5 +1,9 @@
 #include "finerl/nn/mlp.hpp"
 
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+
 #include "finerl/core/error.hpp"
 
 namespace finerl::nn {
@@ -16,29 +20,45 @@ Init parse_init(const std::string& s) {
   throw ConfigError("init '" + s + "' is not supported: must be one of normc, torch");
 }
 
-void normc_init_(torch::nn::Linear& layer, double gain) {
+void normc_init_(torch::nn::Linear& layer, double gain, std::optional<at::Generator> gen) {
   torch::NoGradGuard no_grad;
-  auto w = torch::randn_like(layer->weight);
+  auto w = gen ? torch::randn(layer->weight.sizes(), *gen, layer->weight.options())
+               : torch::randn_like(layer->weight);
   w *=
       gain / w.pow(2).sum(1, /*keepdim=*/true).sqrt();  // unit L2 norm of each output unit's incoming weights
   layer->weight.copy_(w);
   if (layer->bias.defined()) layer->bias.zero_();
 }
 
-MlpImpl::MlpImpl(const MlpSpec& spec) : spec_(spec) {
+void torch_default_init_(torch::nn::Linear& layer, at::Generator gen) {
+  torch::NoGradGuard no_grad;
+  const double bound = 1.0 / std::sqrt(static_cast<double>(layer->weight.size(1)));
+  layer->weight.uniform_(-bound, bound, gen);
+  if (layer->bias.defined()) layer->bias.uniform_(-bound, bound, gen);
+}
+
+MlpImpl::MlpImpl(const MlpSpec& spec, std::optional<at::Generator> gen) : spec_(spec) {
+  // torch::nn::Linear's constructor draws its default init from the global generator; with an own generator,
+  // restore the global stream afterwards so that building a network never shifts anyone else's randomness.
+  at::Generator global = at::detail::getDefaultCPUGenerator();
+  const torch::Tensor global_state = gen ? global.get_state() : torch::Tensor();
   int64_t in = spec.in;
   std::vector<int64_t> sizes = spec.hidden;
   sizes.push_back(spec.out);
   for (size_t i = 0; i < sizes.size(); ++i) {
     torch::nn::Linear lin = register_module("linear" + std::to_string(i), torch::nn::Linear(in, sizes[i]));
     const bool head = i + 1 == sizes.size();
-    if (spec.init == Init::Normc) normc_init_(lin, head ? spec.head_gain : 1.0);
+    if (spec.init == Init::Normc)
+      normc_init_(lin, head ? spec.head_gain : 1.0, gen);
+    else if (gen)
+      torch_default_init_(lin, *gen);
     layers_.push_back(lin);
     if (!head && spec.layer_norm)
       norms_.push_back(register_module("norm" + std::to_string(i),
                                        torch::nn::LayerNorm(torch::nn::LayerNormOptions({sizes[i]}))));
     in = sizes[i];
   }
+  if (gen) global.set_state(global_state);
 }
 
 torch::Tensor MlpImpl::forward(torch::Tensor x) {

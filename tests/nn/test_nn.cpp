@@ -109,3 +109,20 @@ TEST(Threads, ConfigureSetsTorchToOneThread) {
   }
   EXPECT_FALSE(info.describe().empty());
 }
+
+TEST(Mlp, GeneratorMakesInitReproducibleAndLeavesGlobalStreamAlone) {
+  for (auto init : {nn::Init::Normc, nn::Init::TorchDefault}) {
+    torch::manual_seed(3);
+    const auto global_next = torch::randn({3});
+    torch::manual_seed(3);
+    nn::Mlp a(nn::MlpSpec{.in = 4, .hidden = {8}, .out = 2, .init = init}, nn::make_generator(5));
+    EXPECT_TRUE(torch::equal(torch::randn({3}), global_next));  // global generator untouched
+    nn::Mlp b(nn::MlpSpec{.in = 4, .hidden = {8}, .out = 2, .init = init}, nn::make_generator(5));
+    nn::Mlp c(nn::MlpSpec{.in = 4, .hidden = {8}, .out = 2, .init = init}, nn::make_generator(6));
+    EXPECT_TRUE(torch::equal(a->parameters()[0], b->parameters()[0]));
+    EXPECT_FALSE(torch::equal(a->parameters()[0], c->parameters()[0]));
+    if (init == nn::Init::TorchDefault) {
+      EXPECT_LE(a->parameters()[0].abs().max().item<float>(), 0.5f);  // 1/sqrt(fan_in = 4)
+    }
+  }
+}

@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,9 @@ struct MlpSpec {
 
 class MlpImpl : public torch::nn::Module {
  public:
-  explicit MlpImpl(const MlpSpec& spec);
+  // With `gen`, every initial weight is drawn from that generator (reproducible from the agent's seed, and
+  // torch's global generator is never touched); without it, from torch's global generator.
+  explicit MlpImpl(const MlpSpec& spec, std::optional<at::Generator> gen = std::nullopt);
   torch::Tensor forward(torch::Tensor x);
   const MlpSpec& spec() const { return spec_; }
 
@@ -41,6 +44,10 @@ class MlpImpl : public torch::nn::Module {
 TORCH_MODULE(Mlp);
 
 // W <- randn; W /= ||W_row||; W *= gain; b <- 0 (torch Linear stores weights [out, in]: normalise each row).
-void normc_init_(torch::nn::Linear& layer, double gain = 1.0);
+void normc_init_(torch::nn::Linear& layer, double gain = 1.0,
+                 std::optional<at::Generator> gen = std::nullopt);
+// LibTorch's default Linear init (kaiming_uniform with a = sqrt(5): W, b ~ U(-1/sqrt(fan_in),
+// 1/sqrt(fan_in))), drawn from `gen`.
+void torch_default_init_(torch::nn::Linear& layer, at::Generator gen);
 
 }  // namespace finerl::nn
