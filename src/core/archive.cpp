@@ -6,19 +6,38 @@
 #include <cerrno>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace finerl {
 namespace {
 constexpr char kMagic[8] = {'F', 'I', 'N', 'E', 'R', 'L', 'A', 'R'};
 
-uint64_t fnv1a(std::string_view data) {
-  uint64_t h = 0xcbf29ce484222325ULL;
+constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
+uint64_t fnv1a(std::string_view data, uint64_t h = kFnvOffset) {
   for (unsigned char c : data) {
     h ^= c;
     h *= 0x100000001b3ULL;
   }
   return h;
+}
+std::string_view u64_view(const uint64_t& v) {
+  return {reinterpret_cast<const char*>(&v), 8};
+}
+
+// Writes all of `data` to fd, retrying on EINTR; throws IoError naming `path`.
+void write_all(int fd, std::string_view data, const std::string& path) {
+  size_t off = 0;
+  while (off < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + off, data.size() - off);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      throw IoError("write to '" + path + "' failed: " + std::strerror(e));
+    }
+    off += static_cast<size_t>(n);
+  }
 }
 void append_u64(std::string& out, uint64_t v) {
   out.append(reinterpret_cast<const char*>(&v), 8);
@@ -121,29 +140,49 @@ Archive Archive::deserialize(std::string_view data, const std::string& what) {
   return a;
 }
 
-void write_file_atomic(const std::string& path, std::string_view content) {
+namespace {
+// temp file + fsync + rename; `fill` writes the content to the open descriptor.
+void write_atomic_with(const std::string& path,
+                       const std::function<void(int fd, const std::string& tmp)>& fill) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
-  size_t off = 0;
-  while (off < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + off, content.size() - off);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int e = errno;
-      ::close(fd);
-      throw IoError("write to '" + tmp + "' failed: " + std::strerror(e));
-    }
-    off += static_cast<size_t>(n);
-  }
+  fill(fd, tmp);
   if (::fsync(fd) != 0 || ::close(fd) != 0)
     throw IoError("cannot flush '" + tmp + "': " + std::strerror(errno));
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
 }
+}  // namespace
 
+void write_file_atomic(const std::string& path, std::string_view content) {
+  write_atomic_with(path, [&](int fd, const std::string& tmp) { write_all(fd, content, tmp); });
+}
+
+// Streams the same bytes serialize() would produce, without building them in memory: a checkpoint of a large
+// replay buffer then needs no second and third copy of it.
 void Archive::write_file(const std::string& path) const {
-  write_file_atomic(path, serialize());
+  uint64_t len = 0, sum = kFnvOffset;
+  for (const auto& [k, v] : blobs_) {
+    const uint64_t kl = k.size(), vl = v.size();
+    sum = fnv1a(v, fnv1a(u64_view(vl), fnv1a(k, fnv1a(u64_view(kl), sum))));
+    len += 16 + kl + vl;
+  }
+  write_atomic_with(path, [&](int fd, const std::string& tmp) {
+    std::string header(kMagic, 8);
+    append_u32(header, kFormatVersion);
+    append_u64(header, blobs_.size());
+    append_u64(header, len);
+    append_u64(header, sum);
+    write_all(fd, header, tmp);
+    for (const auto& [k, v] : blobs_) {
+      const uint64_t kl = k.size(), vl = v.size();
+      write_all(fd, u64_view(kl), tmp);
+      write_all(fd, k, tmp);
+      write_all(fd, u64_view(vl), tmp);
+      write_all(fd, v, tmp);
+    }
+  });
 }
 
 Archive Archive::read_file(const std::string& path) {

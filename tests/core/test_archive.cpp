@@ -167,3 +167,17 @@ TEST_F(ArchiveFiles, UnwritableDirectoryIsAnIoError) {
 
 }  // namespace
 }  // namespace finerl
+
+TEST(ArchiveStreaming, WriteFileProducesExactlyTheSerializedBytes) {
+  finerl::Archive ar;
+  ar.put_string("b/key", std::string(100000, 'x'));
+  ar.put<double>("a", 3.5);
+  ar.put_vector<float>("c", std::vector<float>{1.f, 2.f, 3.f});
+  const std::string path = ::testing::TempDir() + "/finerl_stream.ar";
+  ar.write_file(path);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  EXPECT_EQ(bytes.str(), ar.serialize());
+  EXPECT_EQ(finerl::Archive::read_file(path).get<double>("a"), 3.5);
+}
