@@ -549,7 +549,11 @@ TEST(Presets, ListedAndResolvedPerEnvAndDivisor) {
   for (const char* want : {"acer/tnnls", "acer/iconip2020", "acer-n/iconip2023", "acerac/tnnls",
                            "acerac2020/iconip2020", "susacer/iconip2023", "susacer/ablation-e8-t3e5"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
-  EXPECT_EQ(all.size(), 15u);
+  // The ACER-family presets (the baselines add theirs under presets/<algo>/ too).
+  size_t ours = 0;
+  for (const auto& p : all)
+    for (const auto& e : acer_family_agents()) ours += p.algo == e.name;
+  EXPECT_EQ(ours, 20u);  // 15 from the papers + 5 Pendulum presets
   const auto hc3 = preset_config("acer/tnnls", "HalfCheetah-v4", 3);
   EXPECT_DOUBLE_EQ(hc3.get_double("acer.actor_lr", 0), 3e-6);
   EXPECT_DOUBLE_EQ(hc3.get_double("acer.critic_lr", 0), 3e-5);
@@ -571,6 +575,9 @@ TEST(Presets, ListedAndResolvedPerEnvAndDivisor) {
 TEST(Presets, EveryPresetBuildsItsAgentAndUsesEveryKey) {
   auto env = make_env("Pendulum");
   for (const auto& info : list_presets()) {
+    bool ours = false;
+    for (const auto& e : acer_family_agents()) ours = ours || e.name == info.algo;
+    if (!ours) continue;  // baselines test their own presets
     for (int d : {1, 3, 10}) {
       Config cfg = preset_config(info.name, "Hopper", d);
       cfg.set(info.algo + ".memory_size", "100");
