@@ -33,10 +33,23 @@ Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& crit
   torch::Tensor d, c;
   {
     torch::NoGradGuard no_grad;
-    const auto mean = actor.forward(w.obs.narrow(1, 0, n));  // [B, n, act]
+    // Windows are padded to the longest of the batch (often several times the mean length): only the real
+    // states go through the networks.
+    const int64_t B = w.action.size(0);
+    const auto k1 = torch::arange(n + 1, w.length.options()).unsqueeze(0);
+    const auto rows_v = (k1 <= w.length.unsqueeze(1)).view(-1).nonzero().squeeze(1);  // s_0..s_L
+    const auto rows_a =
+        (k1.narrow(1, 0, n) < w.length.unsqueeze(1)).view(-1).nonzero().squeeze(1);  // s_0..s_{L-1}
+    auto mean = torch::zeros({B * n, w.action.size(2)}, w.action.options());
+    mean.index_copy_(0, rows_a,
+                     actor.forward(w.obs.narrow(1, 0, n).reshape({B * n, -1}).index_select(0, rows_a)));
+    mean = mean.view({B, n, -1});  // [B, n, act]
     const auto log_ratio = (gaussian_log_density(w.action, mean, std) - w.behaviour.select(2, 0)) * w.mask;
     c = torch::clamp_max(ratio_from_log(torch::cumsum(log_ratio, 1)), b);  // c_k, hard truncation
-    const auto v = critic.forward(w.obs).squeeze(-1);                      // [B, n + 1]
+    auto v = torch::zeros({B * (n + 1)}, w.reward.options());
+    v.index_copy_(0, rows_v,
+                  critic.forward(w.obs.reshape({B * (n + 1), -1}).index_select(0, rows_v)).squeeze(-1));
+    v = v.view({B, n + 1});  // V(s_0..s_L), zero on padding
     const auto k = torch::arange(n, w.length.options()).unsqueeze(0);
     const auto last = (k == (w.length.unsqueeze(1) - 1)).to(w.reward.scalar_type());
     const auto done = w.terminal.unsqueeze(1) * last;
