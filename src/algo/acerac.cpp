@@ -1,12 +1,13 @@
-// ACERAC, TNNLS version (Algorithm 1; design.md §5). Behaviour: a_t = A(s_t) + xi_t with AR(1) noise xi (eq.
-// 4); stored per step: the actor mean A(s_t; theta_t). For a window j..j+L-1 (L <= n, cut at episode ends):
-//   X_{j-1}   = a_{j-1} - A(s_{j-1}; theta)              (current actor, detached; absent at an episode
-//   start) u_{j-1}   = A(s_j) + alpha X_{j-1}                   (episode start: u_{j-1} = a_j, TNNLS eq. 30)
+// ACERAC, TNNLS version (Algorithm 1; design.md §5). Behaviour: a_t = A(s_t) + xi_t with AR(1) noise xi
+// (eq. 4); stored per step: the actor mean A(s_t; theta_t). For a window j..j+L-1 (L <= n, cut at episode ends):
+//   X_{j-1}   = a_{j-1} - A(s_{j-1}; theta)       (current actor, detached; absent at an episode start)
+//   u_{j-1}   = A(s_j) + alpha X_{j-1}            (episode start: u_{j-1} = a_j, TNNLS eq. 30)
 //   u_{j+L-1} = A(s_{j+L}) + alpha (a_{j+L-1} - A(s_{j+L-1}))
-//   d   = sum_{i<L} gamma^i r_{j+i} + gamma^L W(u_{j+L-1}, s_{j+L}) [0 if terminal] - W(u_{j-1}, s_j)   (line
-//   7) rho = psi_b(pi(a_j..a_{j+L-1} | s, X_{j-1}; theta) / pi_old)  with the L-step marginals      (line 8)
+//   d   = sum_{i<L} gamma^i r_{j+i} + gamma^L W(u_{j+L-1}, s_{j+L}) [0 if terminal] - W(u_{j-1}, s_j)  (line 7)
+//   rho = psi_b(pi(a_j..a_{j+L-1} | s, X_{j-1}; theta) / pi_old), with the L-step marginals         (line 8)
 //   actor ascent:  grad ln pi * d rho + gamma^L grad_theta W(u_{j+L-1}(theta), s_{j+L}) rho - grad L(s_j)
-//   (line 9) critic ascent: grad_nu W(u_{j-1}, s_j) d rho (line 10)
+//                                                                                                    (line 9)
+//   critic ascent: grad_nu W(u_{j-1}, s_j) d rho                                                     (line 10)
 // ln pi uses the O(L) factorised AR(1) density (explore/density.hpp has the dense reference it equals).
 #include "finerl/algo/acerac.hpp"
 

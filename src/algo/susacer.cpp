@@ -1,6 +1,6 @@
 // SusACER (ICONIP 2023). Behaviour at env step t (explore/sustain.hpp):
-//   E_t = E_0 + (1 - E_0) min(t / T_E, 1),  p_t = 1 / E_t                                        (eq. 11, eq.
-//   1) a~ ~ pi_a(.|s_t) = N(A(s_t), sigma_t^2),  sigma_t = sigma / sqrt(E_t)                          (§4.2)
+//   E_t = E_0 + (1 - E_0) min(t / T_E, 1),  p_t = 1 / E_t                              (eq. 11, eq. 1)
+//   a~ ~ pi_a(.|s_t) = N(A(s_t), sigma_t^2),  sigma_t = sigma / sqrt(E_t)                          (§4.2)
 //   a_t = a_{t-1} with probability 1 - p_t (never at an episode start or once L_max = n is reached), else a~.
 // Stored per step: ln pi_env(a_t) (ln(1 - p_t) if sustained, ln p_t + ln pi_a(a_t) if chosen, ln pi_a(a_t) if
 // forced), ln pi_a(a~), the step kind; decision steps (not sustained) are flagged so windows start there.
