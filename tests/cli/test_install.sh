@@ -8,5 +8,6 @@ test -x "$T/prefix/bin/finerl"
 cmake -S "$SRC" -B "$T/build" -DCMAKE_PREFIX_PATH="$T/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$T/build" -j2 >/dev/null
 "$T/build/consumer"
-"$T/prefix/bin/finerl" list presets | grep -q acerac/tnnls
+presets=$("$T/prefix/bin/finerl" list presets)  # not piped into grep -q: SIGPIPE under pipefail
+grep -q acerac/tnnls <<<"$presets"
 echo "ok: installed finerl found by find_package and usable"
