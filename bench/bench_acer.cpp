@@ -5,12 +5,14 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/config.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/nn/allocator.hpp"
 #include "finerl/nn/threads.hpp"
 
 namespace {
@@ -51,6 +53,7 @@ void fill(Agent& agent, const EnvSpec& spec, int steps) {
 
 void BM_Update(benchmark::State& state, const std::string& algo) {
   nn::configure_threads(0);
+  if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
   EnvSpec spec;
   spec.id = "synthetic";
   spec.observation = Box::uniform(17, -10.0f, 10.0f);
@@ -65,6 +68,7 @@ void BM_Update(benchmark::State& state, const std::string& algo) {
 
 void BM_PendulumSteps(benchmark::State& state, const std::string& algo) {
   nn::configure_threads(0);
+  if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
   auto env = make_env("Pendulum");
   Config cfg;
   cfg.set(algo + ".memory_size", "100000");

@@ -16,6 +16,7 @@
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/nn/allocator.hpp"
 #include "finerl/nn/threads.hpp"
 
 using namespace finerl;
@@ -193,6 +194,7 @@ BENCHMARK(BM_SacPendulum10k64)->Unit(benchmark::kSecond)->Iterations(1);
 int main(int argc, char** argv) {
   const char* t = std::getenv("FINERL_THREADS");
   const auto info = nn::configure_threads(t ? std::atoi(t) : 2);
+  if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
   std::printf("threads: %s\n", info.describe().c_str());
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

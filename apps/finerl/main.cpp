@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/nn/allocator.hpp"
 
 namespace finerl::cli {
 std::vector<Command>& command_registry() {
@@ -15,6 +16,7 @@ std::vector<Command>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace finerl;
+  nn::configure_allocator();  // before any tensor exists (nn/allocator.hpp says why)
   CLI::App app{"finerl: reinforcement learning for continuous control in fine time discretization"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "finerl 0.1.0");

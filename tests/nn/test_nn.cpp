@@ -1,5 +1,12 @@
 #include <gtest/gtest.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
+#include <cstdlib>
+#include <cstring>
+
+#include "finerl/nn/allocator.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/nn/optim.hpp"
@@ -126,3 +133,21 @@ TEST(Mlp, GeneratorMakesInitReproducibleAndLeavesGlobalStreamAlone) {
     }
   }
 }
+
+#if defined(__GLIBC__)
+TEST(Allocator, BlocksOfSeveralMegabytesComeFromTheHeapAndStayThere) {
+  const auto info = nn::configure_allocator();
+  ASSERT_TRUE(info.applied);
+  EXPECT_EQ(info.mmap_threshold, 32L << 20);
+  const size_t bytes = 8u << 20;  // an activation of 8k states x 256 units: glibc's default would mmap it
+  const auto before = mallinfo2();
+  auto* p = static_cast<char*>(std::malloc(bytes));
+  ASSERT_NE(p, nullptr);
+  std::memset(p, 1, bytes);
+  EXPECT_EQ(mallinfo2().hblks, before.hblks) << "the block was mmapped";
+  std::free(p);
+  // Not trimmed: the freed block is still part of the heap for the next update.
+  EXPECT_GE(mallinfo2().arena, bytes);
+  EXPECT_GE(mallinfo2().fordblks, bytes);
+}
+#endif
