@@ -1,6 +1,6 @@
 name: pendulum
 algo: acer
-description: "finerl's small, fast acer setting for Pendulum (not from a paper): 64-64 nets, lr 1e-4/1e-3, start 1e3"
+description: "finerl's small, fast acer setting for Pendulum (not from a paper): 64-64 nets, lr 1e-4/1e-3, start 1e3, memory 1e4 (fresh data: hard-truncated cumulative ratios vanish on stale data)"
 set:
   acer.lambda: 0.9
   acer.std: 0.4
@@ -11,6 +11,6 @@ set:
   acer.critic_lr: 1.0e-3
   acer.actor_hidden: [64, 64]
   acer.critic_hidden: [64, 64]
-  acer.memory_size: 100000
+  acer.memory_size: 10000
   acer.learning_starts: 1000
   acer.batch_size: 256
