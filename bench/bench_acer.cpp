@@ -66,10 +66,11 @@ void BM_Update(benchmark::State& state, const std::string& algo) {
   state.counters["n"] = n;
 }
 
-void BM_PendulumSteps(benchmark::State& state, const std::string& algo) {
+// Acting + storing + one update per env step, the agent's defaults (the papers' 256-256 networks).
+void BM_EnvSteps(benchmark::State& state, const std::string& algo, const std::string& env_name) {
   nn::configure_threads(0);
   if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
-  auto env = make_env("Pendulum");
+  auto env = make_env(env_name);
   Config cfg;
   cfg.set(algo + ".memory_size", "100000");
   cfg.set(algo + ".learning_starts", "0");
@@ -96,13 +97,15 @@ void BM_PendulumSteps(benchmark::State& state, const std::string& algo) {
 
 }  // namespace
 
-#define ACER_BENCH(name, algo)                          \
-  BENCHMARK_CAPTURE(BM_Update, name, std::string(algo)) \
-      ->Arg(2)                                          \
-      ->Arg(6)                                          \
-      ->Arg(20)                                         \
-      ->Unit(benchmark::kMillisecond);                  \
-  BENCHMARK_CAPTURE(BM_PendulumSteps, name, std::string(algo))->MinTime(3.0)
+#define ACER_BENCH(name, algo)                                                                               \
+  BENCHMARK_CAPTURE(BM_Update, name, std::string(algo))                                                      \
+      ->Arg(2)                                                                                               \
+      ->Arg(6)                                                                                               \
+      ->Arg(20)                                                                                              \
+      ->Unit(benchmark::kMillisecond);                                                                       \
+  BENCHMARK_CAPTURE(BM_EnvSteps, name##_Pendulum, std::string(algo), std::string("Pendulum"))->MinTime(3.0); \
+  BENCHMARK_CAPTURE(BM_EnvSteps, name##_HalfCheetah, std::string(algo), std::string("HalfCheetah"))          \
+      ->MinTime(3.0)
 
 ACER_BENCH(acer, "acer");
 ACER_BENCH(acer_n, "acer-n");
