@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "finerl/core/error.hpp"
+#include "finerl/nn/io.hpp"
 
 namespace finerl::baseline {
 
@@ -140,6 +141,25 @@ std::vector<int64_t> read_hidden(const Config& c, const std::string& key, const 
   auto h = c.get_int_list(key, def, Range::at_least(1));
   if (h.empty()) throw ConfigError(key + " = [] is out of range: must list at least one hidden layer size");
   return h;
+}
+
+void save_off_policy(Archive& ar, const OffPolicyState& state, const ReplayBuffer& replay,
+                     const at::Generator& gen) {
+  nn::save_generator(ar, "agent/generator", gen);
+  replay.save(ar, "agent/replay");
+  ar.put_rng("agent/rng/explore", state.explore);
+  ar.put_rng("agent/rng/replay", state.replay);
+  ar.put("agent/steps", state.steps);
+  ar.put("agent/updates", state.updates);
+}
+
+void load_off_policy(const Archive& ar, OffPolicyState& state, ReplayBuffer& replay, at::Generator& gen) {
+  nn::load_generator(ar, "agent/generator", gen);
+  replay.load(ar, "agent/replay");
+  ar.get_rng("agent/rng/explore", state.explore);
+  ar.get_rng("agent/rng/replay", state.replay);
+  state.steps = ar.get<int64_t>("agent/steps");
+  state.updates = ar.get<int64_t>("agent/updates");
 }
 
 }  // namespace finerl::baseline

@@ -146,13 +146,8 @@ void CdauAgent::save(Archive& ar) const {
   nn::save_module(ar, "agent/advantage", *adv_);
   nn::save_optimizer(ar, "agent/opt/actor", *actor_opt_);
   nn::save_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  nn::save_generator(ar, "agent/generator", gen_);
-  replay_.save(ar, "agent/replay");
   ou_.save(ar, "agent/ou");
-  ar.put_rng("agent/rng/explore", state_.explore);
-  ar.put_rng("agent/rng/replay", state_.replay);
-  ar.put("agent/steps", state_.steps);
-  ar.put("agent/updates", state_.updates);
+  baseline::save_off_policy(ar, state_, replay_, gen_);
 }
 
 void CdauAgent::load(const Archive& ar) {
@@ -162,13 +157,8 @@ void CdauAgent::load(const Archive& ar) {
   nn::load_module(ar, "agent/advantage", *adv_);
   nn::load_optimizer(ar, "agent/opt/actor", *actor_opt_);
   nn::load_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  nn::load_generator(ar, "agent/generator", gen_);
-  replay_.load(ar, "agent/replay");
   ou_.load(ar, "agent/ou");
-  ar.get_rng("agent/rng/explore", state_.explore);
-  ar.get_rng("agent/rng/replay", state_.replay);
-  state_.steps = ar.get<int64_t>("agent/steps");
-  state_.updates = ar.get<int64_t>("agent/updates");
+  baseline::load_off_policy(ar, state_, replay_, gen_);
 }
 
 void CdauAgent::save_policy(Archive& ar) const {

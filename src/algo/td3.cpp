@@ -136,12 +136,7 @@ void Td3Agent::save(Archive& ar) const {
   nn::save_module(ar, "agent/critic_target", *critic_target_);
   nn::save_optimizer(ar, "agent/opt/actor", *actor_opt_);
   nn::save_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  nn::save_generator(ar, "agent/generator", gen_);
-  replay_.save(ar, "agent/replay");
-  ar.put_rng("agent/rng/explore", state_.explore);
-  ar.put_rng("agent/rng/replay", state_.replay);
-  ar.put("agent/steps", state_.steps);
-  ar.put("agent/updates", state_.updates);
+  baseline::save_off_policy(ar, state_, replay_, gen_);
   ar.put("agent/last_actor_loss", state_.last_actor_loss);
 }
 
@@ -152,12 +147,7 @@ void Td3Agent::load(const Archive& ar) {
   nn::load_module(ar, "agent/critic_target", *critic_target_);
   nn::load_optimizer(ar, "agent/opt/actor", *actor_opt_);
   nn::load_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  nn::load_generator(ar, "agent/generator", gen_);
-  replay_.load(ar, "agent/replay");
-  ar.get_rng("agent/rng/explore", state_.explore);
-  ar.get_rng("agent/rng/replay", state_.replay);
-  state_.steps = ar.get<int64_t>("agent/steps");
-  state_.updates = ar.get<int64_t>("agent/updates");
+  baseline::load_off_policy(ar, state_, replay_, gen_);
   state_.last_actor_loss = ar.get<double>("agent/last_actor_loss");
 }
 

@@ -9,7 +9,8 @@
 //    HRL with rewards in {-1, 0});
 //  * a batch-1 acting buffer (preallocated input tensor, copy in / copy out) and views of replay batches as
 //  tensors;
-//  * the replay record of a Transition.
+//  * the replay record of a Transition;
+//  * the checkpoint of an off-policy agent's mutable state (one key layout for SAC, TD3 and CDAU).
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -19,7 +20,9 @@
 #include <vector>
 
 #include "finerl/algo/agent.hpp"
+#include "finerl/core/archive.hpp"
 #include "finerl/core/config.hpp"
+#include "finerl/core/rng.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/replay/replay_buffer.hpp"
 
@@ -107,5 +110,16 @@ StepRecord to_record(const Transition& t);
 
 // Config helpers: "<algo>.<name>" network sizes, validated.
 std::vector<int64_t> read_hidden(const Config& c, const std::string& key, const std::vector<int64_t>& def);
+
+// Everything an off-policy baseline keeps besides its networks, optimisers and replay buffer.
+struct OffPolicyState {
+  Rng explore, replay;
+  int64_t steps = 0, updates = 0;
+};
+// Saves / loads `state`, the replay buffer and the agent's torch generator under agent/ (the keys every off-policy
+// baseline uses: agent/generator, agent/replay, agent/rng/{explore,replay}, agent/{steps,updates}).
+void save_off_policy(Archive& ar, const OffPolicyState& state, const ReplayBuffer& replay,
+                     const at::Generator& gen);
+void load_off_policy(const Archive& ar, OffPolicyState& state, ReplayBuffer& replay, at::Generator& gen);
 
 }  // namespace finerl::baseline

@@ -31,10 +31,7 @@ class CdauAgent final : public Agent {
   const OuNoise& noise() const { return ou_; }
 
  private:
-  struct State {
-    Rng explore, replay;
-    int64_t steps = 0, updates = 0;
-  };
+  using State = baseline::OffPolicyState;
   torch::Tensor policy(const torch::Tensor& obs) { return torch::tanh(actor_->forward(obs)); }
   torch::Tensor advantage(const torch::Tensor& obs, const torch::Tensor& act) {
     return adv_->forward(torch::cat({obs, act}, 1)).squeeze(-1);

@@ -35,10 +35,7 @@ class SacAgent final : public Agent {
   double q_value(std::span<const float> obs, std::span<const float> action);
 
  private:
-  struct State {  // everything mutable besides networks, optimisers and the replay buffer
-    Rng explore, replay;
-    int64_t steps = 0, updates = 0;
-  };
+  using State = baseline::OffPolicyState;  // everything mutable besides networks, optimisers and replay
   std::pair<torch::Tensor, torch::Tensor> mean_log_std(const torch::Tensor& obs);
 
   SacConfig cfg_;

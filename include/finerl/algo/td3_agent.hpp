@@ -29,10 +29,8 @@ class Td3Agent final : public Agent {
   bool export_policy(const std::string& path) const override;
 
  private:
-  struct State {
-    Rng explore, replay;
-    int64_t steps = 0, updates = 0;
-    double last_actor_loss = 0.0;
+  struct State : baseline::OffPolicyState {
+    double last_actor_loss = 0.0;  // reported between the delayed actor updates
   };
   torch::Tensor policy(nn::Mlp& net, const torch::Tensor& obs) { return torch::tanh(net->forward(obs)); }
 
