@@ -77,13 +77,7 @@ AcerAgent::AcerAgent(const AgentContext& ctx, const AcerConfig& cfg)
 }
 
 void AcerAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  actor_mean(obs, mean_buf_);
-  if (!explore) {
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
-    return;
-  }
-  // a ~ N(A(s), sigma^2 I); the behaviour data is ln pi_old(a|s).
-  behaviour_[0] = static_cast<float>(sample_gaussian(cfg_.std, action));
+  act_white(obs, explore, action);  // a ~ N(A(s), sigma^2 I)
 }
 
 UpdateStats AcerAgent::update() {

@@ -51,23 +51,13 @@ AcerNAgent::AcerNAgent(const AgentContext& ctx, const AcerNConfig& cfg)
     : AcerAgentBase(ctx, "acer-n", cfg.common, 0, 1), n_(static_cast<int>(ts_.steps(cfg.n))) {}
 
 void AcerNAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  actor_mean(obs, mean_buf_);
-  if (!explore) {
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
-    return;
-  }
-  // a ~ N(A(s), sigma^2 I); the behaviour data is ln pi_old(a|s).
-  behaviour_[0] = static_cast<float>(sample_gaussian(cfg_.std, action));
+  act_white(obs, explore, action);  // a ~ N(A(s), sigma^2 I)
 }
 
 UpdateStats AcerNAgent::update() {
   UpdateStats s;
   if (!replay_->can_sample()) return s;
-  WindowRequest req;
-  req.batch = static_cast<int>(cfg_.batch_size);
-  req.max_len = n_;
-  replay_->sample_windows(req, replay_rng_, window_);
-  const auto w = window_tensors(window_, obs_dim_, act_dim_, 1);
+  const auto w = sample_windows(n_, 1);
   const auto l = acer_n_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
   step(l.actor, l.critic);
   finish_stats(s, l);

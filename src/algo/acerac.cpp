@@ -108,27 +108,13 @@ AceracAgent::AceracAgent(const AgentContext& ctx, const AceracConfig& cfg)
       xi_(ctx.spec.action.dim()) {}
 
 void AceracAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  actor_mean(obs, mean_buf_);
-  if (!explore) {
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
-    return;
-  }
-  noise_.sample(explore_rng_, xi_);  // AR(1), reset at every episode start
-  for (int i = 0; i < act_dim_; ++i) {
-    const auto k = static_cast<size_t>(i);
-    action[k] = mean_buf_[k] + xi_[k];
-    behaviour_[k] = mean_buf_[k];  // A(s_t; theta_t): the behaviour noise is a_t - A_t
-  }
+  act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1) (TNNLS eq. 4)
 }
 
 UpdateStats AceracAgent::update() {
   UpdateStats s;
   if (!replay_->can_sample()) return s;
-  WindowRequest req;
-  req.batch = static_cast<int>(cfg_.batch_size);
-  req.max_len = n_;
-  replay_->sample_windows(req, replay_rng_, window_);
-  const auto w = window_tensors(window_, obs_dim_, act_dim_, act_dim_);
+  const auto w = sample_windows(n_, act_dim_);
   const auto l = acerac_losses(w, *actor_, *critic_, std_t_, params_);
   step(l.actor, l.critic);
   finish_stats(s, l);

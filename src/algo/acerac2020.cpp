@@ -68,27 +68,13 @@ Acerac2020Agent::Acerac2020Agent(const AgentContext& ctx, const Acerac2020Config
       xi_(ctx.spec.action.dim()) {}
 
 void Acerac2020Agent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  actor_mean(obs, mean_buf_);
-  if (!explore) {
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
-    return;
-  }
-  noise_.sample(explore_rng_, xi_);
-  for (int i = 0; i < act_dim_; ++i) {
-    const auto k = static_cast<size_t>(i);
-    action[k] = mean_buf_[k] + xi_[k];
-    behaviour_[k] = mean_buf_[k];
-  }
+  act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1)
 }
 
 UpdateStats Acerac2020Agent::update() {
   UpdateStats s;
   if (!replay_->can_sample()) return s;
-  WindowRequest req;
-  req.batch = static_cast<int>(cfg_.batch_size);
-  req.max_len = n_;
-  replay_->sample_windows(req, replay_rng_, window_);
-  const auto w = window_tensors(window_, obs_dim_, act_dim_, act_dim_);
+  const auto w = sample_windows(n_, act_dim_);
   const auto l = acerac2020_losses(w, *actor_, *critic_, std_t_, params_);
   step(l.actor, l.critic);
   finish_stats(s, l);

@@ -196,6 +196,38 @@ double AcerAgentBase::sample_gaussian(double std, std::span<float> action) {
   return logp;
 }
 
+void AcerAgentBase::act_white(std::span<const float> obs, bool explore, std::span<float> action) {
+  actor_mean(obs, mean_buf_);
+  if (!explore) {
+    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    return;
+  }
+  behaviour_[0] = static_cast<float>(sample_gaussian(cfg_.std, action));
+}
+
+void AcerAgentBase::act_ar1(std::span<const float> obs, bool explore, std::span<float> action,
+                            Ar1Process& noise, std::span<float> xi) {
+  actor_mean(obs, mean_buf_);
+  if (!explore) {
+    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    return;
+  }
+  noise.sample(explore_rng_, xi);
+  for (size_t k = 0; k < mean_buf_.size(); ++k) {
+    action[k] = mean_buf_[k] + xi[k];
+    behaviour_[k] = mean_buf_[k];
+  }
+}
+
+WindowTensors AcerAgentBase::sample_windows(int n, int behaviour_dim, bool flagged_starts) {
+  WindowRequest req;
+  req.batch = static_cast<int>(cfg_.batch_size);
+  req.max_len = n;
+  req.flagged_starts = flagged_starts;
+  replay_->sample_windows(req, replay_rng_, window_);
+  return window_tensors(window_, obs_dim_, act_dim_, behaviour_dim);
+}
+
 void AcerAgentBase::push(const Transition& t, bool flagged) {
   StepRecord r;
   r.obs = t.obs;

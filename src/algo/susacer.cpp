@@ -114,12 +114,7 @@ void SusacerAgent::observe(const Transition& t) {
 UpdateStats SusacerAgent::update() {
   UpdateStats s;
   if (!replay_->can_sample()) return s;
-  WindowRequest req;
-  req.batch = static_cast<int>(cfg_.batch_size);
-  req.max_len = n_;
-  req.flagged_starts = true;  // trajectories start at decision steps (tau in T_a)
-  replay_->sample_windows(req, replay_rng_, window_);
-  const auto w = window_tensors(window_, obs_dim_, act_dim_, kSusBehaviourDim);
+  const auto w = sample_windows(n_, kSusBehaviourDim, /*flagged_starts=*/true);  // starts at decisions (T_a)
   const double e_now = expected_duration();
   const auto std_now = torch::full({act_dim_}, behaviour_std(), torch::kFloat32);
   SusacerParams p{gamma_, cfg_.b, cfg_.beta, 1.0 / e_now, 0.0};

@@ -18,11 +18,14 @@
 #include "finerl/core/error.hpp"
 #include "finerl/env/env.hpp"
 #include "finerl/explore/density.hpp"
+#include "finerl/nn/allocator.hpp"
 
 using namespace finerl;
 using namespace finerl::acer;
 
 namespace {
+// The smoke runs train as the CLI does, with its allocator settings (nn/allocator.hpp).
+[[maybe_unused]] const bool kAllocatorConfigured = finerl::nn::configure_allocator().applied;
 
 constexpr double kLn2Pi = 1.8378770664093453;
 double ln_normal(double x, double m, double s) {

@@ -13,10 +13,13 @@
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/nn/allocator.hpp"
 #include "loop.hpp"
 
 namespace finerl {
 namespace {
+// The smoke runs train as the CLI does, with its allocator settings (nn/allocator.hpp).
+[[maybe_unused]] const bool kAllocatorConfigured = finerl::nn::configure_allocator().applied;
 
 Config small_config(const std::string& algo) {
   Config c;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "finerl/explore/ar1.hpp"
+
 #include "finerl/algo/agent.hpp"
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/config.hpp"
@@ -132,6 +134,16 @@ class AcerAgentBase : public Agent {
   // a = mean_buf_ + std * eps (eps ~ N(0, I) from the exploration stream) into `action`; returns ln N(a;
   // mean, std^2).
   double sample_gaussian(double std, std::span<float> action);
+  // act() of the agents with white Gaussian behaviour (ACER, ACER-n): a ~ N(A(s), sigma^2 I) with behaviour
+  // data ln pi_old(a|s); the mean A(s) when !explore.
+  void act_white(std::span<const float> obs, bool explore, std::span<float> action);
+  // act() of the AR(1) agents (ACERAC, ACERAC-2020): a_t = A(s_t) + xi_t with xi from `noise` (reset at every
+  // episode start by the agent); behaviour data A(s_t; theta_t), so the behaviour noise is a_t - A_t.
+  void act_ar1(std::span<const float> obs, bool explore, std::span<float> action, Ar1Process& noise,
+               std::span<float> xi);
+  // `batch_size` windows of up to n steps (cut at episode ends and the write pointer) as tensors viewing
+  // window_; `flagged_starts`: starts only at flagged steps (SusACER's decision steps).
+  WindowTensors sample_windows(int n, int behaviour_dim, bool flagged_starts = false);
   // Pushes the transition with the behaviour data in `behaviour_` and the given flag; counts env steps.
   void push(const Transition& t, bool flagged = true);
   // One optimiser step for each network from one forward pass: the actor loss gets gradients for theta only,
