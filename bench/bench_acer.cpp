@@ -1,6 +1,7 @@
 // ACER-family benchmarks (docs/benchmarks-acer.md): one update of each agent at window length n = 2, 6, 20
 // with 256-256 networks and batch 256 on HalfCheetah-sized data (obs 17, action 6), and end-to-end env
-// steps/s on Pendulum (acting + storing + one update per step).
+// steps/s on Pendulum and HalfCheetah (acting + storing + one update per step). FINERL_THREADS sets the BLAS
+// threads (default: all cores); FINERL_BENCH_GLIBC_MALLOC=1 skips nn::configure_allocator (A/B).
 //   ./build/bench/bench_acer --benchmark_filter=Update
 #include <benchmark/benchmark.h>
 
@@ -16,6 +17,12 @@
 #include "finerl/nn/threads.hpp"
 
 namespace {
+
+// FINERL_THREADS (default 0 = all cores): BLAS threads; torch intra-op is always 1 (nn/threads.hpp).
+int bench_threads() {
+  const char* t = std::getenv("FINERL_THREADS");
+  return t ? std::atoi(t) : 0;
+}
 
 using namespace finerl;
 
@@ -52,7 +59,7 @@ void fill(Agent& agent, const EnvSpec& spec, int steps) {
 }
 
 void BM_Update(benchmark::State& state, const std::string& algo) {
-  nn::configure_threads(0);
+  nn::configure_threads(bench_threads());
   if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
   EnvSpec spec;
   spec.id = "synthetic";
@@ -68,7 +75,7 @@ void BM_Update(benchmark::State& state, const std::string& algo) {
 
 // Acting + storing + one update per env step, the agent's defaults (the papers' 256-256 networks).
 void BM_EnvSteps(benchmark::State& state, const std::string& algo, const std::string& env_name) {
-  nn::configure_threads(0);
+  nn::configure_threads(bench_threads());
   if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
   auto env = make_env(env_name);
   Config cfg;
