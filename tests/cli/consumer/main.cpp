@@ -1,11 +1,15 @@
 // Uses finerl as a library: make_env, make_agent, Trainer, exactly as README.md shows.
 #include <finerl/algo/registry.hpp>
 #include <finerl/env/env.hpp>
+#include <finerl/nn/allocator.hpp>
+#include <finerl/nn/threads.hpp>
 #include <finerl/train/trainer.hpp>
 
 #include <cstdio>
 
 int main() {
+  finerl::nn::configure_threads(1);
+  if (!finerl::nn::configure_allocator().applied) return 2;
   auto env = finerl::make_env("Pendulum", {.time_divisor = 2});
   auto eval_env = finerl::make_env("Pendulum", {.time_divisor = 2});
   finerl::Config cfg;
