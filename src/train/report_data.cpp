@@ -47,8 +47,8 @@ double to_double(const std::string& s) {
 bool bookkeeping_key(const std::string& key) {
   const std::string last = key.substr(key.rfind('.') + 1);
   static const std::set<std::string> names{
-      "seed",  "out",  "out_dir",   "dir",      "run_dir",          "threads", "resume",
-      "force", "name", "log_every", "progress", "checkpoint_every", "tag"};
+      "seed",  "out",  "out_dir",   "dir",         "run_dir",  "threads",          "resume",
+      "force", "name", "log_every", "log_every_s", "progress", "checkpoint_every", "tag"};
   return names.count(last) > 0 || last.find("seed") != std::string::npos;
 }
 

@@ -48,7 +48,9 @@ void make_run(const fs::path& dir, const std::string& algo, const std::string& e
   std::ofstream(dir / "config.yaml") << "run:\n  algo: " << algo << "\n  env: " << env << "\n  seed: " << seed
                                      << "\n  out: " << dir.string()
                                      << "\n  preset: \"\"\nenv:\n  time_divisor: " << d
-                                     << "\ntrain:\n  steps: 300\n  threads: " << (seed + 1) << "\n"
+                                     << "\ntrain:\n  steps: 300\n  threads: " << (seed + 1)
+                                     << "\n  log_every_s: " << 30 * (seed + 1)
+                                     << "\n  checkpoint_every: " << 100 * (seed + 1) << "\n"
                                      << extra_yaml;
   std::ofstream m(dir / "metrics.csv");
   m << "env_step,physical_time,episodes,updates,eval_return_mean,eval_return_std,eval_length_mean,"
@@ -122,7 +124,8 @@ TEST(Report, SyntheticRunsGiveExactStatisticsAndTables) {
   ASSERT_EQ(groups.size(), 5u);
 
   const GroupResult& acer = find(groups, "acer", "Hopper-d1");
-  EXPECT_EQ(acer.run_dirs.size(), 3u);  // threads and out differ between seeds: not a variant
+  EXPECT_EQ(acer.run_dirs.size(),
+            3u);  // threads, out, logging, checkpoints differ between seeds: not variants
   EXPECT_EQ(acer.finished, 3);
   EXPECT_EQ(acer.delta, 100.0);
   EXPECT_DOUBLE_EQ(acer.dt, 0.05);
