@@ -11,13 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "finerl/explore/ar1.hpp"
-
 #include "finerl/algo/agent.hpp"
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/config.hpp"
 #include "finerl/core/rng.hpp"
 #include "finerl/core/time_scaling.hpp"
+#include "finerl/explore/ar1.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/replay/replay_buffer.hpp"
 
