@@ -5,9 +5,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
 
 namespace finerl {
 namespace {
@@ -185,12 +185,22 @@ void Archive::write_file(const std::string& path) const {
   });
 }
 
+// Reads the file into one buffer of its exact size (a stringstream would hold it twice, then copy it a third
+// time), so loading a large replay buffer peaks at the file plus the archive's blobs.
 Archive Archive::read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw CheckpointError("cannot open checkpoint '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return deserialize(ss.str(), "checkpoint '" + path + "'");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw CheckpointError("checkpoint '" + path + "' is not a regular file");
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw CheckpointError("cannot read checkpoint '" + path + "' (size unknown)");
+  std::string data(static_cast<size_t>(size), '\0');
+  in.seekg(0);
+  if (size > 0 && !in.read(data.data(), size))
+    throw CheckpointError("cannot read checkpoint '" + path + "' (read failed after " +
+                          std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes)");
+  return deserialize(data, "checkpoint '" + path + "'");
 }
 
 }  // namespace finerl

@@ -159,6 +159,8 @@ TEST_F(ArchiveFiles, BadMagicAndWrongVersion) {
   EXPECT_NE(checkpoint_error([&] { Archive::read_file(path_); }).find("bad magic"), std::string::npos);
   EXPECT_EQ(checkpoint_error([&] { Archive::read_file((dir_ / "missing").string()); }),
             "cannot open checkpoint '" + (dir_ / "missing").string() + "'");
+  EXPECT_EQ(checkpoint_error([&] { Archive::read_file(dir_.string()); }),
+            "checkpoint '" + dir_.string() + "' is not a regular file");
 }
 
 TEST_F(ArchiveFiles, UnwritableDirectoryIsAnIoError) {
