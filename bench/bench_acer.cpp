@@ -1,11 +1,13 @@
 // ACER-family benchmarks (docs/benchmarks-acer.md): one update of each agent at window length n = 2, 6, 20
 // with 256-256 networks and batch 256 on HalfCheetah-sized data (obs 17, action 6), and end-to-end env
 // steps/s on Pendulum and HalfCheetah (acting + storing + one update per step). FINERL_THREADS sets the BLAS
-// threads (default: all cores); FINERL_BENCH_GLIBC_MALLOC=1 skips nn::configure_allocator (A/B).
+// threads (default: all cores); FINERL_BENCH_GLIBC_MALLOC=1 skips nn::configure_allocator (A/B);
+// FINERL_CPU_KERNELS=avx512 switches to the AVX-512 kernels (A/B of nn::configure_cpu_kernels).
 //   ./build/bench/bench_acer --benchmark_filter=Update
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -14,6 +16,7 @@
 #include "finerl/core/config.hpp"
 #include "finerl/env/env.hpp"
 #include "finerl/nn/allocator.hpp"
+#include "finerl/nn/cpu_kernels.hpp"
 #include "finerl/nn/threads.hpp"
 
 namespace {
@@ -120,4 +123,11 @@ ACER_BENCH(acerac, "acerac");
 ACER_BENCH(acerac2020, "acerac2020");
 ACER_BENCH(susacer, "susacer");
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  const auto kernels = finerl::nn::configure_cpu_kernels();  // as the CLI does, before any BLAS call
+  std::printf("kernels: %s\n", kernels.describe().c_str());
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -17,6 +17,7 @@
 #include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
 #include "finerl/nn/allocator.hpp"
+#include "finerl/nn/cpu_kernels.hpp"
 #include "finerl/nn/threads.hpp"
 
 using namespace finerl;
@@ -192,6 +193,8 @@ BENCHMARK(BM_SacPendulum10k64)->Unit(benchmark::kSecond)->Iterations(1);
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto kernels = nn::configure_cpu_kernels();  // as the CLI does (A/B: FINERL_CPU_KERNELS=avx512)
+  std::printf("kernels: %s\n", kernels.describe().c_str());
   const char* t = std::getenv("FINERL_THREADS");
   const auto info = nn::configure_threads(t ? std::atoi(t) : 2);
   if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator

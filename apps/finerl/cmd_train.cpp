@@ -5,6 +5,8 @@
 
 #include "commands.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/nn/cpu_kernels.hpp"
+#include "finerl/nn/threads.hpp"
 #include "finerl/train/trainer.hpp"
 #include "run_setup.hpp"
 
@@ -101,6 +103,7 @@ int run_train(const TrainArgs& a) {
   opts.algo = parts.algo;
   opts.env = parts.env_name;
   opts.config_yaml = cfg.to_yaml();
+  opts.machine = nn::current_cpu_kernels().describe() + "; " + nn::current_threads().describe();
   if (!resume) write_file_atomic((out / "config.yaml").string(), opts.config_yaml + "\n");
 
   Trainer trainer(*parts.env, *parts.eval_env, *parts.agent, opts);

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/nn/allocator.hpp"
+#include "finerl/nn/cpu_kernels.hpp"
 
 namespace finerl::cli {
 std::vector<Command>& command_registry() {
@@ -16,6 +17,12 @@ std::vector<Command>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace finerl;
+  try {
+    nn::configure_cpu_kernels();  // before any BLAS call or kernel dispatch (nn/cpu_kernels.hpp says why)
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "finerl: %s\n", e.what());
+    return 2;
+  }
   nn::configure_allocator();  // before any tensor exists (nn/allocator.hpp says why)
   CLI::App app{"finerl: reinforcement learning for continuous control in fine time discretization"};
   app.require_subcommand(1);

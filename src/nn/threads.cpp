@@ -1,5 +1,6 @@
 #include "finerl/nn/threads.hpp"
 
+#include <ATen/Version.h>
 #include <dlfcn.h>
 #include <torch/torch.h>
 
@@ -17,11 +18,23 @@ SetFn blas_set() {
 GetFn blas_get() {
   return reinterpret_cast<GetFn>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
 }
+
+// LibTorch exports no getter for its dispatch capability; show_config() reports it as "CPU capability usage: X".
+// Calling it fixes the capability for the process, like any first kernel dispatch.
+std::string query_aten_capability() {
+  const std::string config = at::show_config();
+  const std::string key = "CPU capability usage: ";
+  const auto pos = config.find(key);
+  if (pos == std::string::npos) return "unknown";
+  const auto begin = pos + key.size();
+  return config.substr(begin, config.find_first_of("\n", begin) - begin);
+}
 }  // namespace
 
 std::string ThreadInfo::describe() const {
   return "torch intra-op threads " + std::to_string(torch_intra_op) + ", BLAS threads " +
-         (blas < 0 ? std::string("n/a") : std::to_string(blas)) + ", oneDNN " + (mkldnn ? "on" : "off");
+         (blas < 0 ? std::string("n/a") : std::to_string(blas)) + ", oneDNN " + (mkldnn ? "on" : "off") +
+         ", ATen " + aten_capability;
 }
 
 ThreadInfo current_threads() {
@@ -29,6 +42,7 @@ ThreadInfo current_threads() {
   t.torch_intra_op = torch::get_num_threads();
   if (auto g = blas_get()) t.blas = g();
   t.mkldnn = at::hasMKLDNN();
+  t.aten_capability = query_aten_capability();
   return t;
 }
 

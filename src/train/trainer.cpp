@@ -345,6 +345,8 @@ TrainOutcome Trainer::run() {
   steps_at_session_start_ = state_.env_step;
   const int64_t abort_step = abort_at_step();
   if (!opts_.out_dir.empty()) write_status("running");
+  if (!opts_.machine.empty())
+    log_line(fmt::format("session start at env step {}: {}", state_.env_step, opts_.machine));
   if (state_.evaluations == 0) record_row();  // evaluation at step 0
   while (state_.env_step < opts_.total_steps) {
     step_once();

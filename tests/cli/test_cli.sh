@@ -87,4 +87,13 @@ done
 if [ "$(strip "$T/d1/metrics.csv")" = "$(strip "$T/d2/metrics.csv")" ] && grep -q critic_loss "$T/d1/metrics.csv"; then
   echo "ok: deterministic metrics with --threads 1"
 else echo "FAIL: metrics differ between identical runs"; diff "$T/d1/metrics.csv" "$T/d2/metrics.csv"; fail=1; fi
+
+# The SIMD-kernel setting of each session is in the run's log (numbers are bit-identical only under one setting),
+# and FINERL_CPU_KERNELS=default keeps the libraries' own choice.
+# Tests never switch kernels (FINERL_CPU_KERNELS=avx512 is opt-in).
+if grep -q "session start at env step 0: CPU kernels default: OpenBLAS .*, ATEN_CPU_CAPABILITY .*; torch intra-op threads 1, .*ATen " "$T/d1/log.txt" &&
+   ! grep -q "(was " "$T/d1/log.txt"; then
+  echo "ok: kernels and threads logged at session start, nothing switched"
+else echo "FAIL: no session-start line in log.txt"; cat "$T/d1/log.txt"; fail=1; fi
+FINERL_CPU_KERNELS=fastest expect 2 "FINERL_CPU_KERNELS = 'fastest' is not allowed: must be default or avx512" -- "$FINERL" list envs
 exit $fail

@@ -3,10 +3,13 @@
 #include <malloc.h>
 #endif
 
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
 #include "finerl/nn/allocator.hpp"
+#include "finerl/nn/cpu_kernels.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/nn/optim.hpp"
@@ -115,6 +118,39 @@ TEST(Threads, ConfigureSetsTorchToOneThread) {
     EXPECT_EQ(info.blas, 2);
   }
   EXPECT_FALSE(info.describe().empty());
+}
+
+TEST(CpuKernels, DefaultModeChangesNothingAndGemmIsCorrect) {
+  // Tests never switch kernels (FINERL_CPU_KERNELS=avx512 is opt-in; bench/check_cpu_kernels checks a machine).
+  if (std::getenv("FINERL_CPU_KERNELS") != nullptr) GTEST_SKIP() << "FINERL_CPU_KERNELS is set";
+  const char* aten_before = std::getenv("ATEN_CPU_CAPABILITY");
+  const auto info = nn::configure_cpu_kernels();
+  EXPECT_EQ(info.mode, "default");
+  EXPECT_EQ(info.blas_core, info.blas_core_before);
+  EXPECT_EQ(info.aten, aten_before != nullptr ? aten_before : "");
+  EXPECT_EQ(std::getenv("ATEN_CPU_CAPABILITY") == nullptr, aten_before == nullptr);
+  EXPECT_EQ(nn::configure_cpu_kernels().describe(), info.describe());  // a second call changes nothing
+  EXPECT_EQ(nn::current_cpu_kernels().blas_core, info.blas_core);
+  EXPECT_NE(info.describe().find("CPU kernels default"), std::string::npos) << info.describe();
+  // sgemm against a double-precision loop, with sizes that are not multiples of any kernel's blocking.
+  const int64_t m = 301, k = 259, n = 131;
+  auto gen = nn::make_generator(11);
+  const auto a = torch::randn({m, k}, gen, torch::kFloat32);
+  const auto b = torch::randn({k, n}, gen, torch::kFloat32);
+  const auto c = torch::mm(a, b).contiguous();
+  const auto* pa = a.data_ptr<float>();
+  const auto* pb = b.data_ptr<float>();
+  const auto* pc = c.data_ptr<float>();
+  double worst = 0.0;
+  for (int64_t i = 0; i < m; ++i)
+    for (int64_t j = 0; j < n; ++j) {
+      double ref = 0.0;
+      for (int64_t l = 0; l < k; ++l) ref += static_cast<double>(pa[i * k + l]) * pb[l * n + j];
+      worst = std::max(worst, std::abs(ref - pc[i * n + j]) / std::sqrt(static_cast<double>(k)));
+    }
+  EXPECT_LT(worst, 1e-4);  // fp32 rounding of k products of N(0, 1) factors: ~1e-6 * sqrt(k)
+  const auto aten = nn::current_threads().aten_capability;
+  EXPECT_TRUE(aten == "AVX2" || aten == "AVX512" || aten == "DEFAULT") << aten;
 }
 
 TEST(Mlp, GeneratorMakesInitReproducibleAndLeavesGlobalStreamAlone) {

@@ -10,6 +10,7 @@ struct ThreadInfo {
   int torch_intra_op = 0;
   int blas = -1;  // -1 if the BLAS exposes no thread control (reference BLAS)
   bool mkldnn = false;
+  std::string aten_capability;  // LibTorch's SIMD kernels: "AVX2", "AVX512" (nn/cpu_kernels.hpp)
   std::string describe() const;
 };
 

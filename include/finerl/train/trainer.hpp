@@ -35,6 +35,8 @@ struct TrainerOptions {
   double log_every_s = 30.0;  // plain-mode progress lines
   std::string algo, env;      // recorded in checkpoints; a checkpoint of another algo/env is rejected
   std::string config_yaml;    // resolved config, recorded in checkpoints
+  std::string machine;        // threads and SIMD kernels, logged at each session start (bit-identical
+                              // numbers need the same setting)
   static TrainerOptions from(const Config& c, const EnvSpec& spec, const UpdateSchedule& agent_schedule);
 };
 
