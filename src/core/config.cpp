@@ -16,6 +16,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "finerl/core/text.hpp"
+
 namespace finerl {
 namespace {
 
@@ -24,11 +26,6 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
@@ -67,7 +64,7 @@ void check_key(const std::string& key) {
 // Parses the whole of `text` as a double (YAML spellings of infinity accepted); nullopt if it is not a
 // number.
 std::optional<double> parse_double(const std::string& text) {
-  const std::string t = lower(trim(text));
+  const std::string t = to_lower(trim(text));
   if (t == ".inf" || t == "+.inf") return std::numeric_limits<double>::infinity();
   if (t == "-.inf") return -std::numeric_limits<double>::infinity();
   if (t == ".nan") return std::numeric_limits<double>::quiet_NaN();
@@ -116,7 +113,7 @@ int64_t to_int_checked(const std::string& what, const std::string& text, const R
 }
 
 bool to_bool_checked(const std::string& what, const std::string& text) {
-  const std::string t = lower(trim(text));
+  const std::string t = to_lower(trim(text));
   if (t == "true" || t == "yes" || t == "1") return true;
   if (t == "false" || t == "no" || t == "0") return false;
   throw ConfigError(what + " = " + text + " is not a boolean: must be one of true, false, yes, no, 1, 0");
@@ -167,11 +164,11 @@ std::string format_double(double v) {
 }
 
 std::optional<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string w = lower(word);
+  const std::string w = to_lower(word);
   std::optional<std::string> best;
   size_t best_d = std::numeric_limits<size_t>::max();
   for (const auto& c : candidates) {
-    const size_t d = edit_distance(w, lower(c));
+    const size_t d = edit_distance(w, to_lower(c));
     if (d < best_d) {
       best_d = d;
       best = c;

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "finerl/core/error.hpp"
+#include "finerl/core/text.hpp"
 #include "finerl/env/classic/tasks.hpp"
 #include "finerl/env/wrappers.hpp"
 
@@ -12,11 +13,6 @@ namespace finerl {
 namespace {
 
 constexpr int kMaxTimeDivisor = 1'000'000;  // keeps base limit x d far inside int
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::vector<EnvFactoryEntry> build_registry() {
   std::vector<EnvFactoryEntry> all = classic_tasks();
@@ -36,11 +32,11 @@ const EnvFactoryEntry& find_env(const std::string& name) {
   const auto& reg = env_registry();
   for (const auto& e : reg)
     if (e.name == name || std::find(e.aliases.begin(), e.aliases.end(), name) != e.aliases.end()) return e;
-  const std::string n = lower(name);
+  const std::string n = to_lower(name);
   for (const auto& e : reg) {
-    if (lower(e.name) == n) return e;
+    if (to_lower(e.name) == n) return e;
     for (const auto& a : e.aliases)
-      if (lower(a) == n) return e;
+      if (to_lower(a) == n) return e;
   }
   std::vector<std::string> all_names;
   std::string known;

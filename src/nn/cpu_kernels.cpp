@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "finerl/core/error.hpp"
+#include "finerl/core/text.hpp"
 
 namespace finerl::nn {
 namespace {
@@ -22,11 +23,6 @@ std::string blas_core_name() {
   return s != nullptr ? std::string(s) : std::string();
 }
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool cpu_has_avx512() {
 #if defined(__x86_64__) || defined(__i386__)
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
@@ -37,7 +33,7 @@ bool cpu_has_avx512() {
 }
 
 bool blas_runs_avx2(const std::string& core) {
-  const auto c = lower(core);
+  const auto c = to_lower(core);
   return c == "haswell" || c == "zen";
 }
 
@@ -90,7 +86,7 @@ CpuKernelInfo configure_cpu_kernels() {
   if (last()) return *last();
   CpuKernelInfo info = probe();
   const char* env = std::getenv("FINERL_CPU_KERNELS");
-  info.mode = env != nullptr && *env != '\0' ? lower(env) : "default";
+  info.mode = env != nullptr && *env != '\0' ? to_lower(env) : "default";
   if (info.mode != "default" && info.mode != "avx512")
     throw UsageError("FINERL_CPU_KERNELS = '" + std::string(env) +
                      "' is not allowed: must be default or avx512");
@@ -103,7 +99,7 @@ CpuKernelInfo configure_cpu_kernels() {
   } else {
     if (blas_runs_avx2(info.blas_core)) {
       if (switch_blas_to_skylakex()) info.blas_core = blas_core_name();
-      if (lower(info.blas_core) != "skylakex") info.note = "OpenBLAS kept " + info.blas_core;
+      if (to_lower(info.blas_core) != "skylakex") info.note = "OpenBLAS kept " + info.blas_core;
     }
     if (info.aten.empty()) {
       setenv("ATEN_CPU_CAPABILITY", "avx512", 0);
