@@ -5,7 +5,7 @@
 // kernels opt-in (pytorch#80252: some Intel parts downclock under AVX-512), and OpenBLAS falls back to its AVX2
 // "Haswell" kernels on CPUs newer than its tables (the project's AMD EPYC, Zen 5), or is told to use them
 // through OPENBLAS_CORETYPE by machines where older OpenBLAS builds misbehave. With FINERL_CPU_KERNELS=avx512
-// finerl switches both to their AVX-512 kernels; on the project's machine an ACER-family update is then 1.6-1.7x
+// finerl switches both to their AVX-512 kernels; on the project's machine an ACER-family update is then 1.5-1.8x
 // faster (n = 20 ACER: 32.6 -> 18.8 ms) and 848 sgemm shapes and transposes match a double-precision reference
 // as closely as with the AVX2 kernels. The default leaves both libraries as shipped.
 //
