@@ -126,17 +126,6 @@ TransitionTensors as_tensors(TransitionBatch& b, int64_t obs_dim, int64_t act_di
           torch::from_blob(b.terminal.data(), {n}, f)};
 }
 
-StepRecord to_record(const Transition& t) {
-  StepRecord r;
-  r.obs = t.obs;
-  r.action = t.action;
-  r.reward = static_cast<float>(t.reward);
-  r.terminated = t.terminated;
-  r.episode_end = t.terminated || t.truncated;
-  if (r.episode_end) r.final_obs = t.next_obs;
-  return r;
-}
-
 std::vector<int64_t> read_hidden(const Config& c, const std::string& key, const std::vector<int64_t>& def) {
   auto h = c.get_int_list(key, def, Range::at_least(1));
   if (h.empty()) throw ConfigError(key + " = [] is out of range: must list at least one hidden layer size");

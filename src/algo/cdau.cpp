@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "finerl/algo/cdau_agent.hpp"
+#include "finerl/algo/step_record.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/optim.hpp"
@@ -97,7 +98,7 @@ void CdauAgent::act(std::span<const float> obs, bool explore, std::span<float> a
 }
 
 void CdauAgent::observe(const Transition& t) {
-  replay_.push(baseline::to_record(t));
+  replay_.push(to_step_record(t));
   ++state_.steps;
 }
 

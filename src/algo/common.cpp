@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "finerl/algo/step_record.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/optim.hpp"
@@ -229,16 +230,7 @@ WindowTensors AcerAgentBase::sample_windows(int n, int behaviour_dim, bool flagg
 }
 
 void AcerAgentBase::push(const Transition& t, bool flagged) {
-  StepRecord r;
-  r.obs = t.obs;
-  r.action = t.action;
-  r.reward = static_cast<float>(t.reward);
-  r.terminated = t.terminated;
-  r.episode_end = t.terminated || t.truncated;
-  if (r.episode_end) r.final_obs = t.next_obs;
-  r.behaviour = behaviour_;
-  r.flagged = flagged;
-  replay_->push(r);
+  replay_->push(to_step_record(t, behaviour_, flagged));
   ++env_steps_;
 }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "finerl/algo/sac_agent.hpp"
+#include "finerl/algo/step_record.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/optim.hpp"
@@ -118,7 +119,7 @@ void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
 }
 
 void SacAgent::observe(const Transition& t) {
-  replay_.push(baseline::to_record(t));
+  replay_.push(to_step_record(t));
   ++state_.steps;
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "finerl/algo/step_record.hpp"
 #include "finerl/algo/td3_agent.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/nn/io.hpp"
@@ -87,7 +88,7 @@ void Td3Agent::act(std::span<const float> obs, bool explore, std::span<float> ac
 }
 
 void Td3Agent::observe(const Transition& t) {
-  replay_.push(baseline::to_record(t));
+  replay_.push(to_step_record(t));
   ++state_.steps;
 }
 

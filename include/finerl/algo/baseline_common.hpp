@@ -9,7 +9,6 @@
 //    HRL with rewards in {-1, 0});
 //  * a batch-1 acting buffer (preallocated input tensor, copy in / copy out) and views of replay batches as
 //  tensors;
-//  * the replay record of a Transition;
 //  * the checkpoint of an off-policy agent's mutable state (one key layout for SAC, TD3 and CDAU).
 #include <torch/torch.h>
 
@@ -104,9 +103,6 @@ struct TransitionTensors {
   torch::Tensor obs, action, reward, next_obs, terminal;
 };
 TransitionTensors as_tensors(TransitionBatch& b, int64_t obs_dim, int64_t act_dim);
-
-// The replay record of one Transition (final obs stored at every episode end).
-StepRecord to_record(const Transition& t);
 
 // Config helpers: "<algo>.<name>" network sizes, validated.
 std::vector<int64_t> read_hidden(const Config& c, const std::string& key, const std::vector<int64_t>& def);
