@@ -97,7 +97,9 @@ std::pair<torch::Tensor, torch::Tensor> SacAgent::mean_log_std(const torch::Tens
 
 void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
   if (explore) {
-    const bool warmup = cfg_.random_warmup && state_.steps < cfg_.learning_starts;
+    // Uniform until the first update, so the warm-up ends when learning starts even when the trainer's
+    // train.learning_starts overrides this agent's schedule.
+    const bool warmup = cfg_.random_warmup && state_.updates == 0;
     if (warmup || (cfg_.random_action_prob > 0.0 && state_.explore.bernoulli(cfg_.random_action_prob))) {
       for (int64_t i = 0; i < act_dim_; ++i)
         action[i] = static_cast<float>(state_.explore.uniform(-1.0, 1.0));

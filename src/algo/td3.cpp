@@ -73,7 +73,8 @@ Td3Agent::Td3Agent(const EnvSpec& spec, const Td3Config& cfg, uint64_t seed)
 }
 
 void Td3Agent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  if (explore && cfg_.random_warmup && state_.steps < cfg_.learning_starts) {
+  // Uniform until the first update (whoever schedules it: this agent's learning_starts or the trainer's).
+  if (explore && cfg_.random_warmup && state_.updates == 0) {
     for (int64_t i = 0; i < act_dim_; ++i) action[i] = static_cast<float>(state_.explore.uniform(-1.0, 1.0));
     return;
   }

@@ -12,6 +12,7 @@
 
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
 #include "finerl/nn/allocator.hpp"
 #include "loop.hpp"
@@ -153,6 +154,28 @@ TEST(SacOptions, FixedAlphaRandomActionsNegativeCritic) {
   v /= static_cast<double>(acts.size());
   EXPECT_NEAR(m, 0.0, 0.1);
   EXPECT_NEAR(v, 1.0 / 3.0, 0.05);
+}
+
+// The uniform warm-up lasts until the first update, whoever schedules it. A trainer whose
+// train.learning_starts is below <algo>.learning_starts starts updating earlier; acting must follow the policy
+// from then on, not stay uniform until the agent's own learning start.
+TEST(OffPolicyWarmup, EndsAtTheFirstUpdateNotAtTheAgentsLearningStart) {
+  for (const std::string algo : {"sac", "td3"}) {
+    SCOPED_TRACE(algo);
+    auto env = make_env("Pendulum");
+    Config c = small_config(algo);
+    c.set(algo + ".learning_starts", "100000");  // far beyond this test: only the explicit update() ends it
+    auto agent = make(algo, env->spec(), c, 3);
+    test::Loop loop(*env, *agent, 3);
+    std::vector<float> acts;
+    loop.run(64, &acts);  // no update on the agent's own schedule
+    Rng uniform = Rng::derive(3, algo + "/explore");
+    for (float a : acts) ASSERT_EQ(a, static_cast<float>(uniform.uniform(-1.0, 1.0)));
+    agent->update();
+    acts.clear();
+    loop.run(1, &acts);
+    EXPECT_NE(acts[0], static_cast<float>(uniform.uniform(-1.0, 1.0)));  // the policy acted
+  }
 }
 
 // ---- smoke runs: finite losses and improvement for a fixed seed ----

@@ -28,7 +28,7 @@ struct SacConfig {
   double target_entropy = 0.0;      // sac.target_entropy; default -dim(A)
   bool negative_critic = false;     // sac.negative_critic: Q = LogSigmoid(.) <= 0
   double random_action_prob = 0.0;  // sac.random_action_prob: share of uniform-random behaviour actions
-  bool random_warmup = true;        // sac.random_warmup: uniform actions before learning starts (SB3)
+  bool random_warmup = true;        // sac.random_warmup: uniform actions until the first update (SB3)
   double reward_scale = 1.0;        // sac.reward_scale: r -> scale * r in the critic target
   double log_std_min = -20.0, log_std_max = 2.0;
 

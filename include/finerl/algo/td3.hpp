@@ -23,7 +23,7 @@ struct Td3Config {                           // effective values (time-divisor s
   double exploration_noise = 0.1;  // td3.exploration_noise: behaviour N(0, s^2) in [-1, 1] units
   double policy_noise = 0.2;       // td3.policy_noise: target smoothing noise std
   double noise_clip = 0.5;         // td3.noise_clip
-  bool random_warmup = true;       // uniform actions before learning starts
+  bool random_warmup = true;       // uniform actions until the first update
   double reward_scale = 1.0;
   std::vector<int64_t> actor_hidden = {256, 256}, critic_hidden = {256, 256};
   static Td3Config from(const Config& c, const EnvSpec& spec);
