@@ -46,34 +46,92 @@ void append_u32(std::string& out, uint32_t v) {
   out.append(reinterpret_cast<const char*>(&v), 4);
 }
 
-struct Reader {
+// Byte sources for the parser: a memory view, or a file read entry by entry (so loading never holds the whole
+// file and the archive at once). Both know how many bytes are left, so a length field is checked against the
+// data before anything is allocated for it.
+struct MemorySource {
   std::string_view data;
   size_t pos = 0;
-  const std::string& what;
-  void need(size_t n) const {
-    if (pos + n > data.size()) throw CheckpointError(what + ": truncated (unexpected end of data)");
+  uint64_t remaining() const { return data.size() - pos; }
+  void read(char* out, size_t n) {
+    std::memcpy(out, data.data() + pos, n);
+    pos += n;
   }
-  uint64_t u64() {
+};
+struct FileSource {
+  std::ifstream& in;
+  uint64_t left;
+  const std::string& what;
+  uint64_t remaining() const { return left; }
+  void read(char* out, size_t n) {
+    if (n > 0 && !in.read(out, static_cast<std::streamsize>(n)))
+      throw CheckpointError(what + ": read failed (" + std::to_string(in.gcount()) + " of " +
+                            std::to_string(n) + " bytes of an entry)");
+    left -= n;
+  }
+};
+
+template <class Source>
+struct Parser {
+  Source& src;
+  const std::string& what;
+  uint64_t sum = kFnvOffset;  // running checksum of the payload bytes read so far
+  void need(uint64_t n) const {
+    if (n > src.remaining()) throw CheckpointError(what + ": truncated (unexpected end of data)");
+  }
+  uint64_t u64_raw() {
     need(8);
     uint64_t v;
-    std::memcpy(&v, data.data() + pos, 8);
-    pos += 8;
+    src.read(reinterpret_cast<char*>(&v), 8);
     return v;
   }
-  uint32_t u32() {
+  uint32_t u32_raw() {
     need(4);
     uint32_t v;
-    std::memcpy(&v, data.data() + pos, 4);
-    pos += 4;
+    src.read(reinterpret_cast<char*>(&v), 4);
     return v;
   }
-  std::string bytes(size_t n) {
-    need(n);
-    std::string s(data.substr(pos, n));
-    pos += n;
+  // A payload field: checksummed, and a length larger than what is left means a corrupt length field.
+  std::string entry_bytes() {
+    const uint64_t n = u64_raw();
+    sum = fnv1a(u64_view(n), sum);
+    if (n > src.remaining())
+      throw CheckpointError(what + ": corrupt file (an entry of " + std::to_string(n) + " bytes, " +
+                            std::to_string(src.remaining()) + " payload bytes left)");
+    std::string s(static_cast<size_t>(n), '\0');
+    src.read(s.data(), s.size());
+    sum = fnv1a(s, sum);
     return s;
   }
 };
+
+// Layout as serialize() writes it; every check names `what`.
+template <class Source>
+std::map<std::string, std::string> parse(Source& src, const std::string& what, uint32_t version_wanted) {
+  Parser<Source> p{src, what};
+  char magic[8];
+  if (src.remaining() < 8) throw CheckpointError(what + ": not a finerl archive (bad magic)");
+  src.read(magic, 8);
+  if (std::memcmp(magic, kMagic, 8) != 0) throw CheckpointError(what + ": not a finerl archive (bad magic)");
+  const uint32_t version = p.u32_raw();
+  if (version != version_wanted)
+    throw CheckpointError(what + ": format version " + std::to_string(version) +
+                          ", this build reads version " + std::to_string(version_wanted));
+  const uint64_t count = p.u64_raw();
+  const uint64_t len = p.u64_raw();
+  const uint64_t sum = p.u64_raw();
+  if (src.remaining() != len)
+    throw CheckpointError(what + ": truncated or padded (" + std::to_string(src.remaining()) +
+                          " payload bytes, header says " + std::to_string(len) + ")");
+  std::map<std::string, std::string> blobs;
+  for (uint64_t i = 0; i < count; ++i) {
+    std::string key = p.entry_bytes();
+    blobs[std::move(key)] = p.entry_bytes();
+  }
+  if (src.remaining() != 0 || p.sum != sum)
+    throw CheckpointError(what + ": checksum mismatch (corrupt file)");
+  return blobs;
+}
 }  // namespace
 
 const std::string& Archive::get_bytes(const std::string& key) const {
@@ -118,25 +176,9 @@ std::string Archive::serialize() const {
 }
 
 Archive Archive::deserialize(std::string_view data, const std::string& what) {
-  if (data.size() < 8 || std::memcmp(data.data(), kMagic, 8) != 0)
-    throw CheckpointError(what + ": not a finerl archive (bad magic)");
-  Reader r{data, 8, what};
-  const uint32_t version = r.u32();
-  if (version != kFormatVersion)
-    throw CheckpointError(what + ": format version " + std::to_string(version) +
-                          ", this build reads version " + std::to_string(kFormatVersion));
-  const uint64_t count = r.u64();
-  const uint64_t len = r.u64();
-  const uint64_t sum = r.u64();
-  if (data.size() - r.pos != len)
-    throw CheckpointError(what + ": truncated or padded (" + std::to_string(data.size() - r.pos) +
-                          " payload bytes, header says " + std::to_string(len) + ")");
-  if (fnv1a(data.substr(r.pos)) != sum) throw CheckpointError(what + ": checksum mismatch (corrupt file)");
+  MemorySource src{data};
   Archive a;
-  for (uint64_t i = 0; i < count; ++i) {
-    const std::string key = r.bytes(r.u64());
-    a.blobs_[key] = r.bytes(r.u64());
-  }
+  a.blobs_ = parse(src, what, kFormatVersion);
   return a;
 }
 
@@ -185,8 +227,9 @@ void Archive::write_file(const std::string& path) const {
   });
 }
 
-// Reads the file into one buffer of its exact size (a stringstream would hold it twice, then copy it a third
-// time), so loading a large replay buffer peaks at the file plus the archive's blobs.
+// Parses the file entry by entry straight into the archive's blobs: loading a large replay buffer peaks at the
+// archive plus the buffer's own arrays, never a third copy for the whole file. The checksum is verified at the
+// end, before any component reads a blob.
 Archive Archive::read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw CheckpointError("cannot open checkpoint '" + path + "'");
@@ -195,12 +238,12 @@ Archive Archive::read_file(const std::string& path) {
     throw CheckpointError("checkpoint '" + path + "' is not a regular file");
   const std::streamoff size = in.tellg();
   if (size < 0) throw CheckpointError("cannot read checkpoint '" + path + "' (size unknown)");
-  std::string data(static_cast<size_t>(size), '\0');
   in.seekg(0);
-  if (size > 0 && !in.read(data.data(), size))
-    throw CheckpointError("cannot read checkpoint '" + path + "' (read failed after " +
-                          std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes)");
-  return deserialize(data, "checkpoint '" + path + "'");
+  const std::string what = "checkpoint '" + path + "'";
+  FileSource src{in, static_cast<uint64_t>(size), what};
+  Archive a;
+  a.blobs_ = parse(src, what, kFormatVersion);
+  return a;
 }
 
 }  // namespace finerl

@@ -163,6 +163,29 @@ TEST_F(ArchiveFiles, BadMagicAndWrongVersion) {
             "checkpoint '" + dir_.string() + "' is not a regular file");
 }
 
+// A length field larger than the rest of the payload is reported before anything is allocated for it (the
+// file is parsed entry by entry, so an absurd length must not turn into an absurd allocation).
+TEST_F(ArchiveFiles, CorruptLengthFieldIsReportedBeforeAllocating) {
+  Archive a;
+  a.put_string("k", "value");
+  std::string data = a.serialize();
+  const size_t value_len_at = 36 + 8 + 1;  // header 36 | key_len u64 | "k" | value_len u64 | "value"
+  uint64_t stored = 0;
+  std::memcpy(&stored, data.data() + value_len_at, 8);
+  ASSERT_EQ(stored, 5u);
+  const uint64_t huge = uint64_t{1} << 60;
+  std::memcpy(data.data() + value_len_at, &huge, 8);
+  write_all(path_, data);
+  const std::string tail = ": corrupt file (an entry of 1152921504606846976 bytes, 5 payload bytes left)";
+  EXPECT_EQ(checkpoint_error([&] { Archive::read_file(path_); }), "checkpoint '" + path_ + "'" + tail);
+  EXPECT_EQ(checkpoint_error([&] { Archive::deserialize(data, "mem"); }), "mem" + tail);
+  // A smaller wrong length parses into garbage entries, which the checksum then rejects.
+  const uint64_t small = 2;
+  std::memcpy(data.data() + value_len_at, &small, 8);
+  EXPECT_EQ(checkpoint_error([&] { Archive::deserialize(data, "mem"); }),
+            "mem: checksum mismatch (corrupt file)");
+}
+
 TEST_F(ArchiveFiles, UnwritableDirectoryIsAnIoError) {
   EXPECT_THROW(sample().write_file((dir_ / "no" / "such" / "dir" / "x.bin").string()), IoError);
 }
