@@ -187,13 +187,22 @@ namespace {
 void write_atomic_with(const std::string& path,
                        const std::function<void(int fd, const std::string& tmp)>& fill) {
   const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
-  fill(fd, tmp);
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw IoError("cannot flush '" + tmp + "': " + std::strerror(errno));
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
+  try {
+    fill(fd, tmp);
+    const bool synced = ::fsync(fd) == 0;
+    const int closed = ::close(fd);
+    fd = -1;
+    if (!synced || closed != 0) throw IoError("cannot flush '" + tmp + "': " + std::strerror(errno));
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
+  } catch (...) {
+    // A failed write (full disk, I/O error) leaves neither a partial temp file nor a changed `path`.
+    if (fd >= 0) ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
 }
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -249,12 +250,25 @@ Config Config::from_yaml_string(const std::string& text, const std::string& sour
   return c;
 }
 
+// A config file is a regular, readable file holding a YAML map: a directory, a device (/dev/null) or an empty
+// file would otherwise start a run with every default, which is never what the user meant.
 Config Config::from_yaml_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (ec || !fs::exists(st))
+    throw ConfigError("cannot read config file '" + path + "': No such file or directory");
+  if (fs::is_directory(st)) throw ConfigError("config file '" + path + "' is a directory, not a YAML file");
+  if (!fs::is_regular_file(st)) throw ConfigError("config file '" + path + "' is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot read config file '" + path + "': " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  return from_yaml_string(ss.str(), path);
+  if (in.bad()) throw ConfigError("cannot read config file '" + path + "': " + std::strerror(errno));
+  Config c = from_yaml_string(ss.str(), path);
+  if (c.values_.empty())
+    throw ConfigError("config file '" + path + "' holds no settings (an empty YAML document)");
+  return c;
 }
 
 // ---- overrides ----

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -57,6 +58,36 @@ void accumulate(std::vector<std::pair<std::string, double>>& sums, const UpdateS
   }
 }
 
+// The schedule has one key per quantity, the agent's (<algo>.learning_starts, <algo>.update_every: base env
+// steps, multiplied by d). train.learning_starts / train.update_every / train.updates_per_call were a second
+// way to say the same in env steps; config.yaml files of older runs still record them with the agent's values,
+// which is accepted, and any other value is an error that says which key to use instead.
+void check_retired_schedule_keys(const Config& c, const UpdateSchedule& s) {
+  const std::pair<const char*, int64_t> retired[] = {{"learning_starts", s.learning_starts},
+                                                     {"update_every", s.update_every},
+                                                     {"updates_per_call", s.updates_per_call}};
+  for (const auto& [name, agent_value] : retired) {
+    const std::string key = std::string("train.") + name;
+    if (!c.has(key)) continue;
+    if (c.get_int(key, agent_value) != agent_value)
+      throw ConfigError(
+          fmt::format("{} is no longer a config key (the schedule is the agent's): set <algo>.{} instead "
+                      "(base env steps; "
+                      "the agent multiplies them by the time divisor){}",
+                      key, name, std::string(name) == "updates_per_call" ? " or <algo>.gradient_steps" : ""));
+  }
+}
+
+std::string join_stats(const std::vector<std::pair<std::string, double>>& values) {
+  std::string out;
+  for (const auto& [n, v] : values) out += fmt::format("{}{}={:.4g}", out.empty() ? "" : ", ", n, v);
+  return out.empty() ? "none" : out;
+}
+
+bool is_loss(const std::string& name) {
+  return name.find("loss") != std::string::npos;
+}
+
 }  // namespace
 
 void install_signal_handlers() {
@@ -81,14 +112,13 @@ TrainerOptions TrainerOptions::from(const Config& c, const EnvSpec& spec,
   o.eval_episodes = static_cast<int>(c.get_int("train.eval_episodes", 5, Range::closed(1, 1000)));
   o.evaluate = c.get_bool("train.evaluate", true);
   o.checkpoint_every = c.get_int("train.checkpoint_every", o.eval_every, Range::non_negative());
-  o.schedule.learning_starts =
-      c.get_int("train.learning_starts", agent_schedule.learning_starts, Range::non_negative());
-  o.schedule.update_every = c.get_int("train.update_every", agent_schedule.update_every, Range::at_least(1));
-  o.schedule.updates_per_call =
-      c.get_int("train.updates_per_call", agent_schedule.updates_per_call, Range::at_least(1));
-  o.hf_cutoff_hz = c.get_double("train.hf_cutoff_hz", 0.0, Range::non_negative());
+  o.schedule = agent_schedule;
+  check_retired_schedule_keys(c, agent_schedule);
+  // The resolved cutoff is recorded in config.yaml; 0 (what older run folders recorded) means the default too.
+  o.hf_cutoff_hz = c.get_double("train.hf_cutoff_hz", default_hf_cutoff_hz(spec), Range::non_negative());
   o.progress = parse_progress(c.get_string("train.progress", "auto", {"auto", "tty", "plain", "none"}));
   o.log_every_s = c.get_double("train.log_every_s", 30.0, Range::positive());
+  o.loss_warning = c.get_double("train.loss_warning", o.loss_warning, Range::non_negative());
   return o;
 }
 
@@ -108,6 +138,7 @@ Trainer::Trainer(Env& env, Env& eval_env, Agent& agent, TrainerOptions opts)
   if (opts_.hf_cutoff_hz <= 0.0) {
     opts_.hf_cutoff_hz = default_hf_cutoff_hz(spec);
   }
+  identity_ = run_identity(opts_.algo, opts_.env, spec, opts_.config_yaml);
   tty_ = opts_.progress == ProgressMode::Tty ||
          (opts_.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO));
   if (opts_.progress == ProgressMode::None) tty_ = false;
@@ -123,6 +154,7 @@ void Trainer::step_once() {
     state_.episode_length = 0;
   }
   agent_.act(state_.obs, /*explore=*/true, action_);
+  check_action();
   const StepResult r = env_.step(action_);
   for (size_t i = 0; i < r.obs.size(); ++i) {
     if (!std::isfinite(r.obs[i]))
@@ -145,11 +177,47 @@ void Trainer::step_once() {
   const auto& sch = opts_.schedule;
   if (state_.env_step >= sch.learning_starts && state_.env_step % sch.update_every == 0) {
     for (int64_t k = 0; k < sch.updates_per_call; ++k) {
-      accumulate(state_.stat_sums, agent_.update());
+      UpdateStats st = agent_.update();
       ++state_.updates;
+      check_losses(st);
+      accumulate(state_.stat_sums, st);
       ++state_.stat_count;
+      last_update_ = std::move(st);
     }
   }
+}
+
+std::string Trainer::last_losses() const {
+  return state_.updates == 0 ? "no update yet" : "last update: " + join_stats(last_update_.values);
+}
+
+void Trainer::check_action() const {
+  for (size_t i = 0; i < action_.size(); ++i)
+    if (!std::isfinite(action_[i]))
+      throw DivergedError(
+          fmt::format("training diverged at env step {}: the agent's action[{}] = {} is not finite after {} "
+                      "updates ({}); "
+                      "a smaller learning rate usually helps",
+                      state_.env_step + 1, i, action_[i], state_.updates, last_losses()));
+}
+
+void Trainer::check_losses(const UpdateStats& st) const {
+  for (const auto& [name, v] : st.values)
+    if (is_loss(name) && !std::isfinite(v))
+      throw DivergedError(fmt::format(
+          "training diverged at env step {} (update {}): {} = {} ({}; {}); a smaller learning rate usually "
+          "helps",
+          state_.env_step, state_.updates, name, v, "this update: " + join_stats(st.values), last_losses()));
+}
+
+void Trainer::warn_large_losses(const MetricRow& row) const {
+  if (opts_.loss_warning <= 0) return;
+  for (const auto& [name, v] : row.stats)
+    if (is_loss(name) && std::abs(v) > opts_.loss_warning)
+      log_line(
+          fmt::format("warning: mean {} = {:.4g} since the last evaluation exceeds train.loss_warning = "
+                      "{:.4g} in magnitude at env step {}: training may be diverging",
+                      name, v, opts_.loss_warning, row.env_step));
 }
 
 void Trainer::record_row() {
@@ -186,6 +254,7 @@ void Trainer::record_row() {
   state_.stat_count = 0;
   ++state_.evaluations;
   state_.metrics.add(row);
+  warn_large_losses(row);
   std::string stats;
   for (const auto& [n, v] : row.stats) stats += fmt::format(" {}={:.4g}", n, v);
   log_line(fmt::format("eval step={} return={:.2f}±{:.2f} len={:.0f} train_return={:.2f}{}", row.env_step,
@@ -201,6 +270,7 @@ void Trainer::record_row() {
       ar.put_string("meta/env", opts_.env);
       ar.put("meta/env_step", row.env_step);
       ar.put("meta/eval_return", row.eval_return_mean);
+      put_identity(ar, identity_);
       agent_.save_policy(ar);
       ar.write_file(opts_.out_dir + "/checkpoints/best.ckpt");
     }
@@ -215,6 +285,7 @@ void Trainer::save_checkpoint(const std::string& path) const {
   ar.put_string("meta/config", opts_.config_yaml);
   ar.put<uint64_t>("meta/obs_dim", env_.spec().observation.dim());
   ar.put<uint64_t>("meta/act_dim", env_.spec().action.dim());
+  put_identity(ar, identity_);
   const auto& s = state_;
   for (const auto& [k, v] : {std::pair{"env_step", s.env_step},
                              {"episodes", s.episodes},
@@ -250,15 +321,7 @@ void Trainer::load_checkpoint(const std::string& path) {
   if (ar.get_string("meta/kind") != "checkpoint")
     throw CheckpointError("'" + path +
                           "' is a policy file, not a full checkpoint; it cannot resume training");
-  if (ar.get_string("meta/algo") != opts_.algo)
-    throw CheckpointError("checkpoint '" + path + "' is of algorithm '" + ar.get_string("meta/algo") +
-                          "', this run is '" + opts_.algo + "'");
-  if (ar.get_string("meta/env") != opts_.env)
-    throw CheckpointError("checkpoint '" + path + "' is of env '" + ar.get_string("meta/env") +
-                          "', this run is '" + opts_.env + "'");
-  if (ar.get<uint64_t>("meta/obs_dim") != env_.spec().observation.dim() ||
-      ar.get<uint64_t>("meta/act_dim") != env_.spec().action.dim())
-    throw CheckpointError("checkpoint '" + path + "' has different observation/action sizes than this env");
+  check_identity(ar, identity_, path);
   auto& s = state_;
   s.env_step = ar.get<int64_t>("trainer/env_step");
   s.episodes = ar.get<int64_t>("trainer/episodes");
@@ -294,14 +357,34 @@ void Trainer::write_checkpoint() {
   write_status(state_.env_step >= opts_.total_steps ? "finished" : "running");
 }
 
-void Trainer::write_status(const std::string& st) const {
+void Trainer::write_status(const std::string& st, const std::string& error) const {
   if (opts_.out_dir.empty()) return;
   nlohmann::ordered_json j = {{"state", st},
                               {"env_step", state_.env_step},
                               {"total_steps", opts_.total_steps},
                               {"algo", opts_.algo},
                               {"env", opts_.env}};
+  if (!error.empty()) j["error"] = error;
   write_file_atomic(opts_.out_dir + "/status.json", j.dump(2) + "\n");
+}
+
+// Best effort: the disk may be what failed, so each part is tried on its own.
+void Trainer::mark_failed(const std::string& error) noexcept {
+  try {
+    if (tty_) std::fputs("\n", stderr);
+    log_line(fmt::format("error at env step {}: {}", state_.env_step, error));
+  } catch (...) {
+  }
+  if (opts_.out_dir.empty()) return;
+  try {
+    write_status("failed", error);
+  } catch (...) {
+  }
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& dir : {fs::path(opts_.out_dir), fs::path(opts_.out_dir) / "checkpoints"})
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".tmp") fs::remove(it->path(), ec);
 }
 
 void Trainer::log_line(const std::string& line) const {
@@ -340,6 +423,15 @@ void Trainer::show_progress(bool force) {
 }
 
 TrainOutcome Trainer::run() {
+  try {
+    return run_loop();
+  } catch (const std::exception& e) {
+    mark_failed(e.what());
+    throw;
+  }
+}
+
+TrainOutcome Trainer::run_loop() {
   session_start_ = now_s();
   last_progress_ = session_start_;
   steps_at_session_start_ = state_.env_step;
@@ -368,6 +460,11 @@ TrainOutcome Trainer::run() {
   if (tty_) std::fputs("\n", stderr);
   write_checkpoint();
   if (!opts_.out_dir.empty()) agent_.export_policy(opts_.out_dir + "/policy.pt");
+  if (state_.updates == 0)
+    log_line(
+        fmt::format("warning: the run performed no update: the agent's first update is at env step {} "
+                    "(<algo>.learning_starts x d) and the run ended at env step {}",
+                    opts_.schedule.learning_starts, state_.env_step));
   write_status("finished");
   return TrainOutcome::Finished;
 }

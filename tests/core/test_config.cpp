@@ -337,6 +337,15 @@ TEST(Config, FileLoadingAndErrors) {
   const std::string missing = (dir / "missing.yaml").string();
   EXPECT_EQ(config_error([&] { Config::from_yaml_file(missing); }),
             "cannot read config file '" + missing + "': No such file or directory");
+  // A directory, a device and an empty file are not configs (each would otherwise start a default run).
+  EXPECT_EQ(config_error([&] { Config::from_yaml_file(dir.string()); }),
+            "config file '" + dir.string() + "' is a directory, not a YAML file");
+  EXPECT_EQ(config_error([&] { Config::from_yaml_file("/dev/null"); }),
+            "config file '/dev/null' is not a regular file");
+  const std::string empty = (dir / "empty.yaml").string();
+  std::ofstream(empty) << "# nothing here\n";
+  EXPECT_EQ(config_error([&] { Config::from_yaml_file(empty); }),
+            "config file '" + empty + "' holds no settings (an empty YAML document)");
   std::filesystem::remove_all(dir);
 }
 

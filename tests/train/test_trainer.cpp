@@ -2,15 +2,19 @@
 // after SIGINT and after an abrupt kill between checkpoints, mismatched / truncated checkpoints, evaluation
 // isolation.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
 
 #include "finerl/algo/random_agent.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/train/evaluate.hpp"
 #include "finerl/train/trainer.hpp"
 #include "test_util.hpp"
 
@@ -258,5 +262,217 @@ TEST(Trainer, NonFiniteObservationIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("non-finite observation at env step 3 (obs[1] = nan)"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// ---- failures: the run folder says `failed`, with the error, and keeps no partial files ----
+
+namespace {
+// The random agent, made to diverge: a non-finite action from env step `nan_action_at`, or a non-finite
+// (or huge) loss reported by update `bad_loss_at`.
+class DivergingAgent final : public Agent {
+ public:
+  DivergingAgent(Agent& inner, int64_t nan_action_at, int64_t bad_loss_at, double bad_loss)
+      : inner_(inner), nan_action_at_(nan_action_at), bad_loss_at_(bad_loss_at), bad_loss_(bad_loss) {}
+  std::string name() const override { return inner_.name(); }
+  UpdateSchedule schedule() const override { return inner_.schedule(); }
+  void act(std::span<const float> o, bool e, std::span<float> a) override {
+    inner_.act(o, e, a);
+    if (e && ++acts_ >= nan_action_at_) a[0] = std::nanf("");
+  }
+  void observe(const Transition& t) override { inner_.observe(t); }
+  void on_episode_start() override { inner_.on_episode_start(); }
+  UpdateStats update() override {
+    UpdateStats s = inner_.update();
+    ++updates_;
+    s.add("critic_loss", updates_ >= bad_loss_at_ ? bad_loss_ : 1.5);
+    s.add("actor_loss", -0.25);
+    return s;
+  }
+  void save(Archive& ar) const override { inner_.save(ar); }
+  void load(const Archive& ar) override { inner_.load(ar); }
+  void save_policy(Archive& ar) const override { inner_.save_policy(ar); }
+  void load_policy(const Archive& ar) override { inner_.load_policy(ar); }
+
+ private:
+  Agent& inner_;
+  int64_t nan_action_at_, bad_loss_at_;
+  double bad_loss_;
+  int64_t acts_ = 0, updates_ = 0;
+};
+
+nlohmann::json status_of(const TempDir& d) {
+  return nlohmann::json::parse(read_file(d.path / "status.json"));
+}
+
+bool has_tmp_files(const std::filesystem::path& dir) {
+  for (const auto& p : std::filesystem::recursive_directory_iterator(dir))
+    if (p.path().extension() == ".tmp") return true;
+  return false;
+}
+}  // namespace
+
+TEST(Trainer, NonFiniteActionFailsTheRunNamingStepAndLosses) {
+  TempDir d("nan-action");
+  RunSetup s(d.str());
+  DivergingAgent agent(s.agent, /*nan_action_at=*/1234, /*bad_loss_at=*/1 << 30, 0.0);
+  Trainer t(*s.env, *s.eval_env, agent, s.opts);
+  std::string msg;
+  try {
+    t.run();
+    FAIL() << "expected DivergedError";
+  } catch (const DivergedError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("training diverged at env step 1234"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("action[0] = nan"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("critic_loss=1.5"), std::string::npos) << msg;  // the last losses
+  const auto st = status_of(d);
+  EXPECT_EQ(st["state"], "failed");
+  EXPECT_EQ(st["env_step"], 1233);
+  EXPECT_EQ(st["error"], msg);
+  EXPECT_NE(read_file(d.path / "log.txt").find("error at env step 1233: " + msg), std::string::npos);
+}
+
+TEST(Trainer, NonFiniteLossFailsTheRun) {
+  for (double bad : {std::nan(""), -std::numeric_limits<double>::infinity()}) {
+    TempDir d("nan-loss");
+    RunSetup s(d.str());
+    DivergingAgent agent(s.agent, 1 << 30, /*bad_loss_at=*/10, bad);
+    Trainer t(*s.env, *s.eval_env, agent, s.opts);
+    try {
+      t.run();
+      FAIL() << "expected DivergedError";
+    } catch (const DivergedError& e) {
+      const std::string msg = e.what();
+      // update 10 happens at env step 500 + 9 * 4
+      EXPECT_NE(msg.find("training diverged at env step 536 (update 10): critic_loss = "), std::string::npos)
+          << msg;
+      EXPECT_NE(msg.find("actor_loss=-0.25"), std::string::npos) << msg;
+    }
+    EXPECT_EQ(status_of(d)["state"], "failed");
+  }
+}
+
+TEST(Trainer, HugeLossesWarnInTheLog) {
+  TempDir d("huge-loss");
+  RunSetup s(d.str(), 7, 2000);
+  DivergingAgent agent(s.agent, 1 << 30, /*bad_loss_at=*/1, -3e20);
+  Trainer t(*s.env, *s.eval_env, agent, s.opts);
+  EXPECT_EQ(t.run(), TrainOutcome::Finished);
+  const std::string log = read_file(d.path / "log.txt");
+  EXPECT_NE(
+      log.find("warning: mean critic_loss = -3e+20 since the last evaluation exceeds train.loss_warning"),
+      std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("actor_loss = "), std::string::npos) << log;  // small losses do not warn
+}
+
+TEST(Trainer, FullDiskFailsTheRunWithoutLeavingTempFiles) {
+  TempDir d("full-disk");
+  // The file size limit stands in for a full disk: writes past it fail (EFBIG) like writes to a full one.
+  std::signal(SIGXFSZ, SIG_IGN);
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  rlimit small = old;
+  small.rlim_cur = 16 * 1024;  // status.json, log.txt and metrics fit; the checkpoint does not
+  RunSetup s(d.str());
+  s.opts.eval_every = 0;                                                       // one metrics row, at step 0
+  s.opts.config_yaml = "# " + std::string(64 * 1024, 'x') + "\nrandom: {}\n";  // recorded in the checkpoint
+  Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string msg;
+  try {
+    t.run();
+  } catch (const IoError& e) {
+    msg = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  ASSERT_FALSE(msg.empty()) << "expected an IoError";
+  EXPECT_NE(msg.find("latest.ckpt.tmp"), std::string::npos) << msg;
+  EXPECT_EQ(status_of(d)["state"], "failed");
+  EXPECT_EQ(status_of(d)["error"], msg);
+  EXPECT_FALSE(has_tmp_files(d.path));
+  EXPECT_FALSE(std::filesystem::exists(d.path / "checkpoints/latest.ckpt"));
+}
+
+TEST(Trainer, WarnsWhenARunPerformedNoUpdate) {
+  TempDir d("no-update");
+  RunSetup s(d.str(), 7, 400);  // the agent's first update is at step 500
+  Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+  EXPECT_EQ(t.run(), TrainOutcome::Finished);
+  EXPECT_NE(read_file(d.path / "log.txt").find("warning: the run performed no update"), std::string::npos);
+  TempDir e("some-update");
+  run_to_end(e.str(), 7, 1000);
+  EXPECT_EQ(read_file(e.path / "log.txt").find("no update"), std::string::npos);
+}
+
+TEST(Trainer, RefusesACheckpointOfAnotherTimeDivisorOrNetwork) {
+  TempDir d("identity");
+  const std::string cfg_a = "env:\n  time_divisor: 2\nrandom:\n  learning_starts: 500\n";
+  {
+    RunSetup s(d.str(), 7, 1000);
+    s.env = make_env("Pendulum", {.time_divisor = 2});
+    s.eval_env = make_env("Pendulum", {.time_divisor = 2});
+    s.opts.config_yaml = cfg_a;
+    Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+    t.run();
+  }
+  const std::string ck = d.str() + "/checkpoints/latest.ckpt";
+  auto error_of = [&](RunSetup& s) {
+    Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+    try {
+      t.load_checkpoint(ck);
+    } catch (const CheckpointError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  {
+    RunSetup s(d.str());  // d = 1, same config text apart from the divisor
+    s.opts.config_yaml = "env:\n  time_divisor: 1\nrandom:\n  learning_starts: 500\n";
+    EXPECT_EQ(error_of(s), "checkpoint '" + ck +
+                               "' does not belong to this run: time divisor is '2' in the checkpoint, '1' in "
+                               "this run");
+  }
+  {
+    RunSetup s(d.str());
+    s.env = make_env("Pendulum", {.time_divisor = 2});
+    s.eval_env = make_env("Pendulum", {.time_divisor = 2});
+    s.opts.config_yaml =
+        "env:\n  time_divisor: 2\nrandom:\n  learning_starts: 700\n";  // a sizing key differs
+    EXPECT_EQ(error_of(s), "checkpoint '" + ck +
+                               "' does not belong to this run: config random.learning_starts is '500' in the "
+                               "checkpoint, '700' in this run");
+    // Keys that may change between sessions of one run, and keys of a later finerl version, are not compared.
+    s.opts.config_yaml = cfg_a + "train:\n  steps: 9000\n  new_key: 1\nrun:\n  threads: 2\n";
+    EXPECT_EQ(error_of(s), "loaded");
+  }
+}
+
+TEST(TrainerOptions, RecordsTheResolvedHfCutoffAndRetiresTheTrainerScheduleKeys) {
+  auto env = make_env("Pendulum", {.time_divisor = 2});
+  const UpdateSchedule agent{1000, 2, 1};
+  Config c;
+  const auto o = TrainerOptions::from(c, env->spec(), agent);
+  EXPECT_EQ(o.hf_cutoff_hz, default_hf_cutoff_hz(env->spec()));
+  EXPECT_GT(o.hf_cutoff_hz, 0.0);
+  EXPECT_EQ(c.raw("train.hf_cutoff_hz"), format_double(default_hf_cutoff_hz(env->spec())));
+  EXPECT_EQ(o.schedule.learning_starts, 1000);
+  // An old run folder's config.yaml recorded the agent's own values under train.*: accepted.
+  Config old;
+  old.set("train.learning_starts", "1000");
+  old.set("train.update_every", "2");
+  EXPECT_EQ(TrainerOptions::from(old, env->spec(), agent).schedule.update_every, 2);
+  Config other;
+  other.set("train.learning_starts", "50");
+  try {
+    TrainerOptions::from(other, env->spec(), agent);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("train.learning_starts is no longer a config key"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("<algo>.learning_starts"), std::string::npos) << e.what();
   }
 }

@@ -26,6 +26,11 @@ struct CheckpointError : Error {
 struct EnvError : Error {
   using Error::Error;
 };
+// Training produced a non-finite action or loss (a step size far too large, usually). The message names the
+// env step, the update and the last losses.
+struct DivergedError : Error {
+  using Error::Error;
+};
 // Filesystem problems (unwritable output directory ...).
 struct IoError : Error {
   using Error::Error;

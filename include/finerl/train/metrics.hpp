@@ -1,11 +1,12 @@
 #pragma once
-// One row per evaluation (design.md §7). The table is kept in memory (it is small: one row per evaluation)
-// and rewritten whole and atomically after every evaluation, so metrics.csv / metrics.jsonl always match the
-// last checkpoint after a resume (rows past the checkpoint are dropped and recomputed identically). Columns:
-// fixed ones first, then the agent's update statistics in first-seen order, then the wall-clock columns
-// (steps_per_s, wall_time_s), which are the only ones that differ between two runs with the same seed.
+// One row per evaluation (docs/usage.md, "The run folder"). The table is kept in memory (it is small: one row
+// per evaluation) and rewritten whole and atomically after every evaluation, so metrics.csv / metrics.jsonl
+// always match the last checkpoint after a resume (rows past the checkpoint are dropped and recomputed
+// identically). Columns: the fixed ones of metric_columns() that are not wall-clock first, then the agent's
+// update statistics in first-seen order, then the wall-clock columns (steps_per_s, wall_time_s), which are the
+// only ones that differ between two runs with the same seed.
 #include <cstdint>
-#include <map>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,24 @@ struct MetricRow {
   double steps_per_s = 0.0, wall_time_s = 0.0;
 };
 
+// A fixed column: its name, its type and where its value lives in a MetricRow. This one table drives the
+// CSV header and values, the JSON types and the checkpoint layout, so a column cannot be typed by position.
+enum class ColumnKind {
+  Count,  // an integer: written without a fraction, a JSON integer
+  Real,   // a double: 10 significant digits in text, a JSON number or null (NaN / inf)
+};
+struct MetricColumn {
+  const char* name;
+  ColumnKind kind;
+  int64_t MetricRow::*count;  // kind == Count
+  double MetricRow::*real;    // kind == Real
+  bool wall_clock;            // written after the agent's statistics; differs between identical runs
+  double value(const MetricRow& r) const {
+    return kind == ColumnKind::Count ? static_cast<double>(r.*count) : r.*real;
+  }
+};
+std::span<const MetricColumn> metric_columns();
+
 class MetricsTable {
  public:
   void add(MetricRow row) { rows_.push_back(std::move(row)); }
@@ -44,10 +63,7 @@ class MetricsTable {
   std::vector<MetricRow> rows_;
 };
 
-// Wall-clock columns (excluded when comparing runs for determinism).
-inline const std::vector<std::string>& wall_clock_columns() {
-  static const std::vector<std::string> c = {"steps_per_s", "wall_time_s"};
-  return c;
-}
+// Names of the wall-clock columns (excluded when comparing runs for determinism).
+const std::vector<std::string>& wall_clock_columns();
 
 }  // namespace finerl

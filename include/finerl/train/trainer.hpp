@@ -16,6 +16,7 @@
 #include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
 #include "finerl/train/metrics.hpp"
+#include "finerl/train/run_identity.hpp"
 
 namespace finerl {
 
@@ -33,6 +34,7 @@ struct TrainerOptions {
   std::string out_dir;           // empty: write nothing (library use / tests)
   ProgressMode progress = ProgressMode::Auto;
   double log_every_s = 30.0;  // plain-mode progress lines
+  double loss_warning = 1e8;  // |mean loss| above this at an evaluation: a warning in log.txt (0 = never)
   std::string algo, env;      // recorded in checkpoints; a checkpoint of another algo/env is rejected
   std::string config_yaml;    // resolved config, recorded in checkpoints
   std::string machine;        // threads and SIMD kernels, logged at each session start (bit-identical
@@ -41,6 +43,8 @@ struct TrainerOptions {
 };
 
 enum class TrainOutcome { Finished, Interrupted };
+// run() ends in one of these; an exception (a diverged agent, a full disk, an env error) first marks the run
+// folder `failed`: status.json gets the error and the env step, log.txt the error, and no *.tmp file is left.
 
 struct TrainerState {
   int64_t env_step = 0, episodes = 0, updates = 0, evaluations = 0;
@@ -70,10 +74,16 @@ class Trainer {
   const TrainerOptions& options() const { return opts_; }
 
  private:
+  TrainOutcome run_loop();
   void step_once();
+  void check_action() const;
+  void check_losses(const UpdateStats& s) const;
+  std::string last_losses() const;
+  void warn_large_losses(const MetricRow& row) const;
   void record_row();
   void write_checkpoint();
-  void write_status(const std::string& state) const;
+  void write_status(const std::string& state, const std::string& error = "") const;
+  void mark_failed(const std::string& error) noexcept;
   void log_line(const std::string& line) const;
   void show_progress(bool force);
 
@@ -82,6 +92,8 @@ class Trainer {
   Agent& agent_;
   TrainerOptions opts_;
   TrainerState state_;
+  RunIdentity identity_;     // recorded in every checkpoint and policy file, compared on load
+  UpdateStats last_update_;  // the latest update's statistics, for the divergence message
   // scratch buffers (no per-step allocation)
   std::vector<float> action_, next_obs_, eval_actions_;
   double session_start_ = 0.0, last_progress_ = 0.0, wall_at_session_start_ = 0.0;
