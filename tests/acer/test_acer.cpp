@@ -566,6 +566,10 @@ TEST(Presets, ListedAndResolvedPerEnvAndDivisor) {
   const auto hop1 = preset_config("acer/tnnls", "Hopper", 1);
   EXPECT_DOUBLE_EQ(hop1.get_double("acer.b", 0), 2);
   EXPECT_DOUBLE_EQ(preset_config("susacer/iconip2023", "Hopper", 1).get_double("susacer.e0", 0), 2);
+  // SusACER paper, Table 4: trajectory length n = 4 for SusACER (L_max = n) and its constant-n ACER baseline.
+  EXPECT_EQ(preset_config("susacer/iconip2023", "Hopper", 1).get_int("susacer.n", 0), 4);
+  EXPECT_EQ(preset_config("susacer/ablation-e8-t3e5", "Ant", 1).get_int("susacer.n", 0), 4);
+  EXPECT_EQ(preset_config("acer-n/iconip2023", "Hopper", 1).get_int("acer-n.n", 0), 4);
   EXPECT_DOUBLE_EQ(preset_config("acerac2020/iconip2020", "Hopper", 1).get_double("acerac2020.std", 0), 0.3);
   EXPECT_THROW(preset_config("acerac/nope", "Hopper", 1), UsageError);
   try {
