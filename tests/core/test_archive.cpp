@@ -1,8 +1,10 @@
 // Archive: round trips, and every way a checkpoint file can be wrong is detected with a CheckpointError.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -188,6 +190,41 @@ TEST_F(ArchiveFiles, CorruptLengthFieldIsReportedBeforeAllocating) {
 
 TEST_F(ArchiveFiles, UnwritableDirectoryIsAnIoError) {
   EXPECT_THROW(sample().write_file((dir_ / "no" / "such" / "dir" / "x.bin").string()), IoError);
+}
+
+// A write that fails midway (a full disk; the file size limit stands in for one: writes past it fail with
+// EFBIG) leaves the previous file intact and no temp file behind.
+TEST_F(ArchiveFiles, FailedWriteKeepsTheOldFileAndRemovesTheTempFile) {
+  sample().write_file(path_);
+  const auto before = fs::file_size(path_);
+  Archive big;
+  big.put_string("blob", std::string(1 << 20, 'x'));
+  std::signal(SIGXFSZ, SIG_IGN);
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  rlimit small = old;
+  small.rlim_cur = 64 * 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool threw = false;
+  try {
+    big.write_file(path_);
+  } catch (const IoError&) {
+    threw = true;
+  }
+  bool threw_text = false;
+  try {
+    write_file_atomic(path_ + ".txt", std::string(1 << 20, 'y'));
+  } catch (const IoError&) {
+    threw_text = true;
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  EXPECT_TRUE(threw);
+  EXPECT_TRUE(threw_text);
+  EXPECT_FALSE(fs::exists(path_ + ".tmp"));
+  EXPECT_FALSE(fs::exists(path_ + ".txt.tmp"));
+  EXPECT_FALSE(fs::exists(path_ + ".txt"));
+  EXPECT_EQ(fs::file_size(path_), before);
+  EXPECT_EQ(Archive::read_file(path_).keys(), sample().keys());
 }
 
 }  // namespace
