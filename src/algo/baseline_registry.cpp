@@ -12,9 +12,13 @@ std::vector<AgentFactoryEntry> baseline_agents() {
       {"sac",
        "Soft Actor-Critic: tanh-Gaussian actor, twin critics, learned entropy temperature (SB3 defaults)",
        make_sac_agent},
-      {"td3", "TD3: deterministic actor, twin critics, delayed actor updates, target policy smoothing",
+      {"td3",
+       "TD3: deterministic actor, twin critics, delayed actor updates, target policy smoothing (CleanRL "
+       "defaults)",
        make_td3_agent},
-      {"ppo", "PPO (clip): GAE, value clipping, target-KL early stop, state-independent log-std",
+      {"ppo",
+       "PPO (clip): GAE, state-independent log-std; optional value clipping and target-KL stop (SB3 "
+       "defaults)",
        make_ppo_agent},
       {"cdau",
        "Continuous Deep Advantage Updating (Tallec et al. 2019): V + dt A critic, OU noise in physical time",

@@ -372,7 +372,8 @@ void Trainer::write_status(const std::string& st, const std::string& error) cons
 void Trainer::mark_failed(const std::string& error) noexcept {
   try {
     if (tty_) std::fputs("\n", stderr);
-    log_line(fmt::format("error at env step {}: {}", state_.env_step, error));
+    // log.txt only: the caller reports the exception on stderr itself.
+    append_log(fmt::format("error at env step {}: {}", state_.env_step, error));
   } catch (...) {
   }
   if (opts_.out_dir.empty()) return;
@@ -387,12 +388,14 @@ void Trainer::mark_failed(const std::string& error) noexcept {
       if (it->path().extension() == ".tmp") fs::remove(it->path(), ec);
 }
 
+void Trainer::append_log(const std::string& line) const {
+  if (opts_.out_dir.empty()) return;
+  std::ofstream f(opts_.out_dir + "/log.txt", std::ios::app);
+  f << line << "\n";
+}
+
 void Trainer::log_line(const std::string& line) const {
-  if (opts_.out_dir.empty() && opts_.progress == ProgressMode::None) return;
-  if (!opts_.out_dir.empty()) {
-    std::ofstream f(opts_.out_dir + "/log.txt", std::ios::app);
-    f << line << "\n";
-  }
+  append_log(line);
   if (opts_.progress != ProgressMode::None) {
     if (tty_) std::fputs("\r\033[K", stderr);
     std::fprintf(stderr, "[finerl] %s\n", line.c_str());

@@ -156,9 +156,9 @@ TEST(SacOptions, FixedAlphaRandomActionsNegativeCritic) {
   EXPECT_NEAR(v, 1.0 / 3.0, 0.05);
 }
 
-// The uniform warm-up lasts until the first update, whoever schedules it. A trainer whose
-// train.learning_starts is below <algo>.learning_starts starts updating earlier; acting must follow the policy
-// from then on, not stay uniform until the agent's own learning start.
+// The uniform warm-up lasts until the first update, whoever calls it (the trainer on the agent's schedule, or a
+// library user's own loop); acting must follow the policy from then on, not stay uniform until the agent's own
+// learning start.
 TEST(OffPolicyWarmup, EndsAtTheFirstUpdateNotAtTheAgentsLearningStart) {
   for (const std::string algo : {"sac", "td3"}) {
     SCOPED_TRACE(algo);
@@ -245,6 +245,7 @@ TEST(Smoke, Ppo) {
   c.set("ppo.gamma", "0.9");
   c.set("ppo.lr", "1e-3");
   c.set("ppo.vf_clip", "0");
+  c.set("ppo.target_kl", "0.01");
   c.set("ppo.normalize_obs", "true");
   const auto s = smoke("ppo", c, 8 * 1024, "critic_loss");
   EXPECT_TRUE(s.finite);

@@ -17,21 +17,21 @@
 
 namespace finerl {
 
-struct PpoConfig {                  // effective values (time-divisor scaling applied by from())
-  double gamma = 0.99;              // ppo.gamma (base), gamma^(1/d) per env step
-  double gae_lambda = 0.95;         // ppo.gae_lambda (TNNLS Table IV: 0.95 for every d)
-  int64_t horizon = 2048;           // ppo.horizon (x d): env steps per iteration
-  int64_t epochs = 10;              // ppo.epochs
-  int64_t minibatch = 64;           // ppo.minibatch
-  double lr = 3e-4;                 // ppo.lr
-  double adam_eps = 1e-5;           // ppo.adam_eps (SB3/CleanRL PPO)
-  double clip = 0.2;                // ppo.clip: policy ratio clip epsilon
-  double vf_clip = 10.0;            // ppo.vf_clip: value clipping coefficient (TNNLS: 10; 0 = off)
-  double target_kl = 0.01;          // ppo.target_kl: stop the iteration when approx KL > 1.5 target (0 = off)
-  double ent_coef = 0.0;            // ppo.ent_coef
-  double vf_coef = 0.5;             // ppo.vf_coef
-  double max_grad_norm = 0.5;       // ppo.max_grad_norm (0 = off)
-  double log_std_init = 0.0;        // ppo.log_std_init: state-independent log-std, learned
+struct PpoConfig {             // effective values (time-divisor scaling applied by from())
+  double gamma = 0.99;         // ppo.gamma (base), gamma^(1/d) per env step
+  double gae_lambda = 0.95;    // ppo.gae_lambda (TNNLS Table IV: 0.95 for every d)
+  int64_t horizon = 2048;      // ppo.horizon (x d): env steps per iteration
+  int64_t epochs = 10;         // ppo.epochs
+  int64_t minibatch = 64;      // ppo.minibatch
+  double lr = 3e-4;            // ppo.lr
+  double adam_eps = 1e-5;      // ppo.adam_eps (SB3/CleanRL PPO)
+  double clip = 0.2;           // ppo.clip: policy ratio clip epsilon
+  double vf_clip = 0.0;        // ppo.vf_clip: value clipping coefficient (0 = off, SB3; TNNLS: 10)
+  double target_kl = 0.0;      // ppo.target_kl: stop when approx KL > 1.5 target (0 = off, SB3; TNNLS: 0.01)
+  double ent_coef = 0.0;       // ppo.ent_coef
+  double vf_coef = 0.5;        // ppo.vf_coef
+  double max_grad_norm = 0.5;  // ppo.max_grad_norm (0 = off)
+  double log_std_init = 0.0;   // ppo.log_std_init: state-independent log-std, learned
   bool normalize_advantage = true;  // ppo.normalize_advantage (per minibatch)
   bool normalize_obs = false;       // ppo.normalize_obs: running mean/var, saved with the policy
   double obs_clip = 10.0;           // ppo.obs_clip

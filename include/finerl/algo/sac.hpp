@@ -17,7 +17,7 @@ struct SacConfig {
   double adam_eps = 1e-8;                                     // sac.adam_eps
   int batch_size = 256;                                       // sac.batch_size
   int64_t buffer_size = 1'000'000;                            // sac.buffer_size (x d)
-  int64_t learning_starts = 10'000;                           // sac.learning_starts (x d)
+  int64_t learning_starts = 100;                              // sac.learning_starts (x d; SB3: 100)
   int64_t update_every = 1;                                   // sac.update_every (x d)
   int64_t gradient_steps = 1;                                 // sac.gradient_steps per update call
   int64_t target_update_interval = 1;                         // sac.target_update_interval, in gradient steps

@@ -84,7 +84,8 @@ class Trainer {
   void write_checkpoint();
   void write_status(const std::string& state, const std::string& error = "") const;
   void mark_failed(const std::string& error) noexcept;
-  void log_line(const std::string& line) const;
+  void log_line(const std::string& line) const;    // log.txt and stderr (unless progress is none)
+  void append_log(const std::string& line) const;  // log.txt only
   void show_progress(bool force);
 
   Env& env_;
