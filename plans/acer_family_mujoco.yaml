@@ -1,4 +1,4 @@
-# ACER-family learning evidence on MuJoCo (issue 3): ACERAC (TNNLS), ACER (TNNLS) and SusACER (ICONIP 2023) on
+# ACER-family learning evidence on MuJoCo: ACERAC (TNNLS), ACER (TNNLS) and SusACER (ICONIP 2023) on
 # HalfCheetah and Hopper at d = 1 and 3, 3 seeds, 1e5 base steps (1e5 * d env steps, the same number of updates at
 # every d), 5 deterministic episodes every 1e4 * d steps. The papers ran 3e6 base steps; this is the budget a
 # 2-core machine affords (docs/results-acer.md). SusACER is only required at d = 1 (its paper has no d > 1 runs);

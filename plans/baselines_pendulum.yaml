@@ -1,4 +1,4 @@
-# SAC and TD3 validation on Pendulum (issue 5): the `<algo>/pendulum` presets (SB3 zoo settings, 256-256 nets),
+# SAC and TD3 validation on Pendulum: the `<algo>/pendulum` presets (SB3 zoo settings, 256-256 nets),
 # 3 seeds x 20k steps, 10 deterministic episodes every 2000 steps. Criterion: mean final eval return >= -200
 # (SB3 zoo: SAC -157, TD3 -152 at 20k). Results: docs/results-baselines.md.
 name: baselines_pendulum

@@ -1,4 +1,4 @@
-# Pendulum learning evidence for the ACER family (issue 3): every agent with its finerl Pendulum preset
+# Pendulum learning evidence for the ACER family: every agent with its finerl Pendulum preset
 # (`<algo>/pendulum`: 64-64 tanh nets, actor lr 1e-4, critic lr 1e-3, learning start 1e3; not from a paper),
 # 3 seeds, 1e5 env steps, 5 deterministic episodes every 5000 steps. Results: docs/results-acer.md.
 name: pendulum

@@ -1,8 +1,10 @@
-# TNNLS grid (Szulc, Lyskawa, Wawrzynski, "A Framework for Reinforcement Learning with Autocorrelated Actions",
-# thesis ch. 3): ACER, ACERAC, SAC, PPO, CDAU on four MuJoCo tasks at time divisors 1, 3, 10, 5 seeds each.
-# Budget: 3e6 * d env steps, evaluation every 30000 * d steps with 5 deterministic episodes (acer_family.md §7).
-# Hyperparameters come from the per-algorithm TNNLS presets (acer_family.md §3.5, TNNLS tables V/VI), which scale
-# with d as design.md §4 says (gamma^(1/d), n*d, alpha^(1/d), replay and learning start x d, 1 update / d steps).
+# TNNLS grid (Lyskawa, Wawrzynski, "ACERAC: Efficient Reinforcement Learning in Fine Time Discretization", IEEE
+# TNNLS 2024; thesis ch. 3): ACER, ACERAC, SAC, PPO, CDAU on four MuJoCo tasks at time divisors 1, 3, 10, 5 seeds
+# each. Budget: 3e6 * d env steps, evaluation every 30000 * d steps with 5 deterministic episodes (TNNLS
+# Sec. VI-A). Hyperparameters come from the per-algorithm TNNLS presets (TNNLS appendix tables, completed from
+# the authors' runs in lychanl/acerac; docs/presets.md), which scale with d as docs/presets.md, "Time divisor d:
+# which rule comes from where" lists (gamma^(1/d), n*d, alpha^(1/d), replay and learning start x d, 1 update / d
+# steps).
 # 5 algos x 4 envs x 3 divisors x 5 seeds = 300 cells; see docs/reproduce.md for budgets.
 name: tnnls
 description: TNNLS fine-time-discretization grid (acer, acerac, sac, ppo, cdau x 4 tasks x d 1/3/10 x 5 seeds)

@@ -1,6 +1,6 @@
 name: tnnls
 algo: acer
-description: "ACER baseline of the TNNLS paper (Table VI step sizes per env and d; acer_family.md 3.5); lambda -> 1-(1-lambda)/d"
+description: "ACER baseline of the TNNLS paper (Table VI step sizes per env and d; the rest as the authors' runs, lychanl/acerac); lambda -> 1-(1-lambda)/d"
 set:
   acer.lambda: 0.9
   acer.std: 0.3

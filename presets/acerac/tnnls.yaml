@@ -1,6 +1,6 @@
 name: tnnls
 algo: acerac
-description: "ACERAC (noise-value critic) as run in the TNNLS paper, all envs (acer_family.md 3.5); n, alpha, gamma, memory, starts scale with d"
+description: "ACERAC (noise-value critic) as run in the TNNLS paper, all envs (the authors' runs, lychanl/acerac); n, alpha, gamma, memory, starts scale with d"
 set:
   acerac.n: 2
   acerac.alpha: 0.5

@@ -1,8 +1,9 @@
 name: tnnls
 algo: cdau
 description: "CDAU baseline of the TNNLS paper (Table V: step size 0.01 HalfCheetah/Ant, 0.003 Hopper/Walker2d, OU theta 7.5, sigma 1.5)"
-# Table V also lists "dt 0.3", whose meaning is not recoverable (acer_family.md §8); finerl's CDAU runs in physical
-# time with dt = the env's control period. Set cdau.dt: 0.3 to use 0.3/d as the algorithm's time step instead.
+# Table V also lists "dt 0.3", whose meaning is not recoverable from the paper (docs/baselines.md, "Presets");
+# finerl's CDAU runs in physical time with dt = the env's control period. Set cdau.dt: 0.3 to use 0.3/d as the
+# algorithm's time step instead.
 # Memory d*1e6 (the agent multiplies), minibatch 256, one gradient step per env step (step sizes scale with dt).
 set:
   cdau.gamma: 0.99

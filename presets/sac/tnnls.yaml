@@ -5,8 +5,9 @@ description: "SAC baseline of the TNNLS paper (Table III + Table VII reward scal
 # The agent multiplies buffer_size, learning_starts and update_every by d and takes gamma^(1/d) itself.
 # Table VII gives the reward scaling per env AND d (it is not a d-rule), so it is typed per d here. finerl envs
 # already divide the per-step reward by d; the TNNLS SAC runs used RLlib with the authors' own wrapper, whose
-# reward transform at d > 1 is not in any public repo (acer_family.md §6), so these scales may not be on the same
-# footing as finerl's r/d rewards at d = 3 and 10.
+# reward transform at d > 1 is not in any public repo we found (lychanl/acerac holds those runs' results, not the
+# wrapper; docs/baselines.md, "Presets"), so these scales may not be on the same footing as finerl's r/d rewards
+# at d = 3 and 10.
 set:
   sac.gamma: 0.99
   sac.lr: 3.0e-4

@@ -16,8 +16,9 @@ finerl_library(finerl_algo_baselines ALIAS algo_baselines SOURCES ${FINERL_BASEL
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp
   DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines)
 
-# Presets (issue 3): every presets/<algo>/<name>.yaml embedded as a string into finerl_algo_acer, so a run needs no
-# preset file on disk. Regenerated when a preset file changes (re-run cmake after adding a new file).
+# Presets (docs/presets.md): every presets/<algo>/<name>.yaml embedded as a string into finerl_algo_acer, so a
+# run needs no preset file on disk. Regenerated when a preset file changes (re-run cmake after adding a new
+# file).
 file(GLOB_RECURSE FINERL_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/presets/*.yaml)
 set(FINERL_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/presets_embedded.cpp)
 add_custom_command(OUTPUT ${FINERL_PRESETS_CPP}

@@ -1,4 +1,5 @@
-// ACER (acer_family.md §2.1): the TNNLS / ICONIP baseline.
+// ACER (Wawrzynski 2009) as the TNNLS / ICONIP baseline, as the authors' code (lychanl/acerac) runs it
+// (docs/algorithms.md, "Formulas"):
 //   trajectory s_0, a_0, ..., s_L with L = min(1 + Geometric(1 - lambda), episode end, buffer end)
 //   delta_k = r_k + gamma (1 - done_k) V(s_{k+1}) - V(s_k)
 //   c_k     = min(prod_{i<=k} pi(a_i|s_i) / pi_old_i, b)          hard-truncated cumulative ratio
@@ -14,7 +15,7 @@ namespace finerl::acer {
 
 AcerConfig AcerConfig::read(const Config& c) {
   AcerConfig r;
-  CommonConfig def;  // TNNLS ACER at d = 1 (acer_family.md §3.5)
+  CommonConfig def;  // TNNLS ACER at d = 1 (Tables II, VI; beta from the authors' runs; docs/presets.md)
   def.std = 0.3;
   def.actor_lr = 1e-5;
   def.critic_lr = 1e-5;

@@ -1,4 +1,5 @@
-// ACER with constant n (acer_family.md §2.2; the SusACER paper's ACER baseline):
+// ACER with constant n (the SusACER paper's ACER baseline, as FastACER in the authors' lychanl/acer-release;
+// docs/algorithms.md, "Formulas"):
 //   A^m   = sum_{k<m} gamma^k r_k + gamma^m (1 - done [m == L]) V(s_m) - V(s_0),   m = 1..n
 //   IS^m  = prod_{k<m} pi(a_k|s_k) / pi_old_k,   rho^m = psi_b(IS^m) = b tanh(IS^m / b)  (soft truncation)
 //   beyond a cut window (m > L) A^m and rho^m repeat their m = L values

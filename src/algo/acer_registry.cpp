@@ -1,4 +1,4 @@
-// ACER family registration (issue 3).
+// ACER family registration: acer, acer-n, acerac, acerac2020, susacer (docs/algorithms.md).
 #include "finerl/algo/acer.hpp"
 #include "finerl/algo/acer_n.hpp"
 #include "finerl/algo/acerac.hpp"

@@ -1,5 +1,6 @@
-// ACERAC, TNNLS version (Algorithm 1; design.md §5). Behaviour: a_t = A(s_t) + xi_t with AR(1) noise xi
-// (eq. 4); stored per step: the actor mean A(s_t; theta_t). For a window j..j+L-1 (L <= n, cut at episode ends):
+// ACERAC, TNNLS version (Algorithm 1; docs/algorithms.md, "Formulas"). Behaviour: a_t = A(s_t) + xi_t with
+// AR(1) noise xi (eq. 4); stored per step: the actor mean A(s_t; theta_t). For a window j..j+L-1 (L <= n, cut
+// at episode ends):
 //   X_{j-1}   = a_{j-1} - A(s_{j-1}; theta)       (current actor, detached; absent at an episode start)
 //   u_{j-1}   = A(s_j) + alpha X_{j-1}            (episode start: u_{j-1} = a_j, TNNLS eq. 30)
 //   u_{j+L-1} = A(s_{j+L}) + alpha (a_{j+L-1} - A(s_{j+L-1}))
@@ -17,7 +18,7 @@ namespace finerl::acer {
 
 AceracConfig AceracConfig::read(const Config& c) {
   AceracConfig r;
-  CommonConfig def;  // TNNLS runs (acer_family.md §3.5)
+  CommonConfig def;  // the TNNLS runs' parameters.json in lychanl/acerac (docs/presets.md)
   def.std = 0.4;
   def.actor_lr = 1e-5;
   def.critic_lr = 1e-4;

@@ -1,5 +1,5 @@
-// Baseline registration (issue 5): SAC, TD3, PPO, CDAU. The headers included here are torch-free, so this
-// translation unit compiles fast.
+// Baseline registration (docs/baselines.md): SAC, TD3, PPO, CDAU. The headers included here are torch-free,
+// so this translation unit compiles fast.
 #include "finerl/algo/cdau.hpp"
 #include "finerl/algo/ppo.hpp"
 #include "finerl/algo/registry.hpp"

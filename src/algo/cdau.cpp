@@ -1,4 +1,5 @@
-// Continuous Deep Advantage Updating (Tallec et al. 2019, Alg. 2; ctallec/continuous-rl, acer_family.md §8).
+// Continuous Deep Advantage Updating (Tallec et al. 2019, Alg. 2; as the authors' ctallec/continuous-rl does
+// it; docs/baselines.md, "CDAU").
 // Time is physical: dt is the control period, the discount per step is gamma^(1/d) (= gamma_phys^dt), the
 // step sizes are lr * dt, and exploration is an OU process in seconds, so the algorithm is invariant to the
 // divisor d.

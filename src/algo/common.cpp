@@ -176,7 +176,8 @@ AcerAgentBase::AcerAgentBase(const AgentContext& ctx, std::string section, const
 }
 
 UpdateSchedule AcerAgentBase::schedule() const {
-  // design.md §4: learning start x d, one update every d env steps (updates per physical second unchanged).
+  // Learning start x d, one update every d env steps (updates per physical second unchanged; sources in
+  // docs/presets.md, "Time divisor d: which rule comes from where").
   return {ts_.steps(cfg_.learning_starts), ts_.steps(cfg_.update_every), 1};
 }
 

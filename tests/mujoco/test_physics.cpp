@@ -1,4 +1,5 @@
-// Time divisor d (design.md §4): physics timestep / d with the same frame skip, time limit x d, reward / d.
+// Time divisor d (docs/envs.md, "Time divisor d"): physics timestep / d with the same frame skip, time limit
+// x d, reward / d.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,7 +1,8 @@
 #pragma once
-// ACER (Wawrzynski 2009) as the TNNLS/ICONIP baseline (acer_family.md §2.1): Gaussian policy with fixed std,
-// trajectories of 1 + Geometric(1 - lambda) steps cut at episode ends, hard-truncated cumulative density
-// ratios min(prod pi/pi_old, b), gradients at the first state of each trajectory.
+// ACER (Wawrzynski 2009) as the TNNLS/ICONIP baseline, as the authors' code (lychanl/acerac) runs it
+// (docs/algorithms.md): Gaussian policy with fixed std, trajectories of 1 + Geometric(1 - lambda) steps cut
+// at episode ends, hard-truncated cumulative density ratios min(prod pi/pi_old, b), gradients at the first
+// state of each trajectory.
 #include "finerl/algo/common.hpp"
 
 namespace finerl::acer {

@@ -1,7 +1,7 @@
 #pragma once
-// ACERAC, TNNLS version (thesis ~l. 530-1155; design.md §5): AR(1) action noise, noise-value critic W(u, s)
-// with input [s, u], n-step action sequences whose density ratio is softly truncated, and the gamma^L
-// grad_theta W term.
+// ACERAC, TNNLS version (TNNLS 2024, Algorithm 1; docs/algorithms.md): AR(1) action noise, noise-value
+// critic W(u, s) with input [s, u], n-step action sequences whose density ratio is softly truncated, and the
+// gamma^L grad_theta W term.
 #include "finerl/algo/acer.hpp"
 #include "finerl/explore/ar1.hpp"
 
@@ -11,8 +11,9 @@ struct AceracConfig {
   CommonConfig common;
   int64_t n = 2;       // base window; n * d at time divisor d
   double alpha = 0.5;  // base AR(1) coefficient; alpha^(1/d)
-  // Authors' code (acer_family.md §3.4), default off: scale the likelihood and critic terms by 1/L (not the
-  // gamma^L grad W term) and average the bound penalty over the window's states.
+  // Authors' code (lychanl/acerac; docs/algorithms.md, "Compatibility options"), default off: scale the
+  // likelihood and critic terms by 1/L (not the gamma^L grad W term) and average the bound penalty over the
+  // window's states.
   bool compat_length_scaling = false;
   // Authors' code: rewards discounted with gamma^(k+1) instead of gamma^k (W ~ gamma W_true).
   bool compat_reward_discount_shift = false;

@@ -1,7 +1,7 @@
 #pragma once
-// ACERAC, ICONIP 2020 version (thesis ~l. 1155-1470): AR(1) noise, value critic V(s), and for every n
-// = 1..tau the n-step TD weighted by the softly truncated n-step sequence density ratio (eq. 13-15), averaged
-// over n.
+// ACERAC, ICONIP 2020 version ("A Framework for Reinforcement Learning with Autocorrelated Actions"): AR(1)
+// noise, value critic V(s), and for every n = 1..tau the n-step TD weighted by the softly truncated n-step
+// sequence density ratio (eq. 13-15), averaged over n.
 #include "finerl/algo/acer.hpp"
 #include "finerl/explore/ar1.hpp"
 
@@ -11,8 +11,8 @@ struct Acerac2020Config {
   CommonConfig common;
   int64_t n = 4;       // tau (base); tau * d at time divisor d
   double alpha = 0.5;  // base AR(1) coefficient
-  // Authors' code (acer_family.md §4), default off: divide by the window length L instead of tau, and average
-  // the bound penalty over the window's states.
+  // Authors' code (mszulc913/acerac; docs/algorithms.md, "Compatibility options"), default off: divide by the
+  // window length L instead of tau, and average the bound penalty over the window's states.
   bool compat_length_scaling = false;
   static Acerac2020Config read(const Config& c);
 };

@@ -1,6 +1,6 @@
 #pragma once
-// Continuous Deep Advantage Updating (Tallec, Blier, Ollivier 2019; acer_family.md §8). Torch-free header:
-// config and factory; the agent class is in cdau_agent.hpp.
+// Continuous Deep Advantage Updating (Tallec, Blier, Ollivier 2019; docs/baselines.md, "CDAU"). Torch-free
+// header: config and factory; the agent class is in cdau_agent.hpp.
 #include <cstdint>
 #include <memory>
 #include <vector>

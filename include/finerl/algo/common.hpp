@@ -1,5 +1,5 @@
 #pragma once
-// Pieces the ACER-family agents share (design.md §2, §5): soft truncation, density ratios with a clamped
+// Pieces the ACER-family agents share (docs/algorithms.md): soft truncation, density ratios with a clamped
 // log-ratio, the bound penalty, Gaussian and O(L) AR(1) log-densities in LibTorch, n-step advantages, the
 // window-batch-to-tensor glue, the common config block and a base class holding actor, critic, Adam
 // optimisers, replay buffer and random streams (with their checkpointing), so that each algorithm file only
@@ -33,14 +33,14 @@ inline constexpr double kLogRatioClamp = 20.0;
 torch::Tensor soft_truncate(const torch::Tensor& x, double b);
 // exp(clamp(log_ratio)).
 torch::Tensor ratio_from_log(const torch::Tensor& log_ratio);
-// L(s, theta) = beta sum_i max(0, |A_i(s)| - 1)^2 over the last dim (acer_family.md §1.3): [..., dim] ->
-// [...].
+// L(s, theta) = beta sum_i max(0, |A_i(s)| - 1)^2 over the last dim (the L of TNNLS Algorithm 1, in the
+// form of the authors' code, lychanl/acerac): [..., dim] -> [...].
 torch::Tensor bound_penalty(const torch::Tensor& mean, double beta);
 // ln N(x; mean, diag(std^2)) summed over the last dim; std broadcasts (e.g. [dim]).
 torch::Tensor gaussian_log_density(const torch::Tensor& x, const torch::Tensor& mean,
                                    const torch::Tensor& std);
-// Per-step terms of the factorised AR(1) sequence log-density (design.md §5): xi [B, L, dim], prev [B, dim]
-// (xi_{j-1}), has_prev [B] in {0, 1}, std [dim]. Returns [B, L] with
+// Per-step terms of the factorised AR(1) sequence log-density (docs/algorithms.md, "Formulas", AR(1) noise):
+// xi [B, L, dim], prev [B, dim] (xi_{j-1}), has_prev [B] in {0, 1}, std [dim]. Returns [B, L] with
 //   term_k = ln N(xi_k; alpha xi_{k-1}, (1 - alpha^2) C)  (xi_{-1} = prev),  term_0 = ln N(xi_0; 0, C) if
 //   !has_prev.
 // The L-step marginal of a cut window is the sum of its first L terms (the factorisation is causal), so
@@ -50,7 +50,8 @@ torch::Tensor ar1_step_log_density(const torch::Tensor& xi, const torch::Tensor&
                                    const torch::Tensor& has_prev, double alpha, const torch::Tensor& std);
 // m-step advantages A^m = sum_{k<m} gamma^k r_k + gamma^m (1 - terminal [m == L]) V(s_m) - V(s_0), m = 1..n
 // (reward [B, n] zero beyond L, values [B, n + 1] = V(s_0..s_n), length [B] int64, terminal [B]). For m > L
-// the value of m = L is repeated (FastACER's rule, acer_family.md §2.2). Returns [B, n].
+// the value of m = L is repeated (FastACER's rule in lychanl/acer-release; docs/algorithms.md). Returns
+// [B, n].
 torch::Tensor n_step_advantages(const torch::Tensor& reward, const torch::Tensor& values,
                                 const torch::Tensor& length, const torch::Tensor& terminal, double gamma);
 // sum_{k<L} gamma^k r_k per row (reward zero beyond L): [B, n] -> [B].

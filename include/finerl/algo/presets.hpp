@@ -13,9 +13,9 @@
 //   = 3
 //     Hopper: { all: { acerac.std: 0.3 }, d3: { acerac.b: 3 } }
 //
-// Values are base values: agents scale them with the time divisor themselves (design.md §4,
-// core/time_scaling.hpp), so presets are typed per d only where the papers' tables genuinely differ per d
-// (ACER step sizes).
+// Values are base values: agents scale them with the time divisor themselves (docs/presets.md, "Time divisor
+// d: which rule comes from where"; core/time_scaling.hpp), so presets are typed per d only where the papers'
+// tables genuinely differ per d (ACER step sizes).
 #include <string>
 #include <vector>
 

@@ -14,8 +14,9 @@
 namespace finerl {
 
 // What every agent factory receives. `config` holds keys "<algo>.<name>" (base d=1 values; agents scale them
-// with spec.time_divisor as design.md §4 says, via core/time_scaling.hpp). `seed` is the run seed: derive
-// streams from it with Rng::derive(seed, "<algo>/<purpose>") and seed torch's generator the same way.
+// with spec.time_divisor as docs/algorithms.md, "Time divisor d" says, via core/time_scaling.hpp). `seed` is
+// the run seed: derive streams from it with Rng::derive(seed, "<algo>/<purpose>") and seed torch's generator
+// the same way.
 struct AgentContext {
   const EnvSpec& spec;
   const Config& config;

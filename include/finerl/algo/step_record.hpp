@@ -1,6 +1,6 @@
 #pragma once
 // The replay record of one agent Transition, built in one place for every off-policy agent: the step is
-// stored once, and its true next observation only at an episode end (design.md: replay layer).
+// stored once, and its true next observation only at an episode end (docs/replay.md, "Storage").
 #include <span>
 
 #include "finerl/algo/agent.hpp"

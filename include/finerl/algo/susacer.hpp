@@ -1,8 +1,8 @@
 #pragma once
-// SusACER (ICONIP 2023, thesis ~l. 1470-1785): actions sustained with probability 1 - p_t (E_t = 1/p_t, eq.
-// 11), behaviour std sigma / sqrt(E_t) (§4.2), trajectories of n steps starting at decision steps, per-step
-// ratios of eq. 3/4 with the current p, d = (1/n) sum_m A^m psi_b(IS^m), actor gradient from the first
-// action's density.
+// SusACER ("Actor-Critic with Variable Time Discretization via Sustained Actions", ICONIP 2023): actions
+// sustained with probability 1 - p_t (E_t = 1/p_t, eq. 11), behaviour std sigma / sqrt(E_t) (§4.2),
+// trajectories of n steps starting at decision steps, per-step ratios of eq. 3/4 with the current p,
+// d = (1/n) sum_m A^m psi_b(IS^m), actor gradient from the first action's density.
 #include "finerl/algo/acer.hpp"
 #include "finerl/explore/sustain.hpp"
 
@@ -13,8 +13,8 @@ struct SusacerConfig {
   int64_t n = 8;     // base trajectory length = L_max; n * d at time divisor d
   double e0 = 4.0;   // E_0
   double t_e = 1e5;  // T_E in base env steps (x d)
-  // Authors' code (acer_family.md §5.3), default off: keep the behaviour std at sigma (their 1/sqrt(E_t)
-  // scaling is dead code).
+  // Authors' code (lychanl/acer-release, tag SusACER; docs/algorithms.md, "Compatibility options"), default
+  // off: keep the behaviour std at sigma (their 1/sqrt(E_t) scaling is dead code).
   bool compat_constant_std = false;
   // Authors' pre-2023 code: multiply IS^m by K/N, the fraction of decision steps in the buffer.
   bool compat_decision_fraction = false;

@@ -1,6 +1,7 @@
 #pragma once
-// Fine time discretization rules (design.md §4). Config values are the base (d = 1) values; agents convert
-// them to the control period of the env with these helpers, so one preset serves every time divisor d.
+// Fine time discretization rules (docs/algorithms.md, "Time divisor d"; their sources: docs/presets.md).
+// Config values are the base (d = 1) values; agents convert them to the control period of the env with these
+// helpers, so one preset serves every time divisor d.
 #include <cmath>
 #include <cstdint>
 

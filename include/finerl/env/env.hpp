@@ -64,7 +64,7 @@ class Env {
 };
 
 struct EnvOptions {
-  int time_divisor = 1;         // design.md §4: physics dt / d, limit x d, reward / d
+  int time_divisor = 1;         // docs/envs.md, "Time divisor d": physics dt / d, limit x d, reward / d
   int max_episode_steps = -1;   // -1: the env's default (x time_divisor); 0: no limit
   bool rescale_actions = true;  // wrap so the agent acts in [-1, 1]
 };

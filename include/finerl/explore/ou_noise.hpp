@@ -1,5 +1,6 @@
 #pragma once
-// Ornstein-Uhlenbeck exploration noise in physical time (CDAU, Tallec et al. 2019; acer_family.md §8):
+// Ornstein-Uhlenbeck exploration noise in physical time (CDAU, Tallec et al. 2019; docs/baselines.md,
+// "OU noise"):
 //   dx = -theta x dt + sigma dW.
 // The stationary law is N(0, sigma^2 / (2 theta)) per dimension, independent of the control period, so the
 // noise looks the same in seconds whatever the time divisor d. Two discretisations of one step of length dt:

@@ -1,5 +1,6 @@
 #pragma once
-// Process-wide malloc settings for training (design.md §6, docs/benchmarks.md "allocator").
+// Process-wide malloc settings for training (docs/architecture.md, "One process-wide runtime setup"; measured
+// in docs/benchmarks-acer.md, "One update").
 //
 // LibTorch allocates every intermediate tensor with malloc. Agents whose batch shapes change from update to
 // update (ACER's random trajectory lengths, cut windows) free and re-allocate blocks of a few hundred KB to a few

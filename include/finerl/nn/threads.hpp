@@ -1,7 +1,7 @@
 #pragma once
-// One thread setting for the whole process (design.md §6). On 2 cores the measured best is torch intra-op
-// threads = 1 and BLAS threads = cores: the two pools spin against each other otherwise (SAC update 7.9 ms
-// vs 28.9 ms).
+// One thread setting for the whole process (docs/usage.md, "Threads"). On 2 cores the measured best is torch
+// intra-op threads = 1 and BLAS threads = cores: the two pools spin against each other otherwise (SAC update
+// 7.7 ms vs 28.9 ms; docs/benchmarks.md, "Reference measurements").
 #include <string>
 
 namespace finerl::nn {

@@ -1,5 +1,5 @@
 #pragma once
-// Replay buffer: a preallocated struct-of-arrays ring of env steps (design.md: replay layer). Each step is
+// Replay buffer: a preallocated struct-of-arrays ring of env steps (docs/replay.md). Each step is
 // stored once (s_t, a_t, r_t, flags, behaviour data); the next observation s_{t+1} is the following step's
 // obs, except at episode ends, where the true final obs is kept in a separate ring of final-obs slots.
 // Sampling writes into caller-owned reusable batch structs, so repeated sampling with the same shapes

@@ -1,10 +1,11 @@
 #pragma once
-// Action-smoothness metrics of one evaluation episode (issue 6, item 3). Actions are row-major, T steps x dim
-// (a[t * dim + i]), in the agent's normalised box [-1, 1], one row per control period dt (seconds, already
-// divided by the time divisor, i.e. EnvSpec::dt).
+// Action-smoothness metrics of one evaluation episode (docs/report.md, "Definitions"). Actions are row-major,
+// T steps x dim (a[t * dim + i]), in the agent's normalised box [-1, 1], one row per control period dt
+// (seconds, already divided by the time divisor, i.e. EnvSpec::dt).
 //
 //  * mean_squared_action_change = (1 / (T - 1)) sum_{t=1}^{T-1} ||a_t - a_{t-1}||^2.
-//    For AR(1) noise alone it equals 2 (1 - alpha) tr C (design.md §5). NaN when T < 2 (nothing to compare).
+//    For AR(1) noise alone it equals 2 (1 - alpha) tr C (TNNLS Sec. IV; docs/algorithms.md, "Formulas").
+//    NaN when T < 2 (nothing to compare).
 //
 //  * high_frequency_energy_share = share of the spectral energy of the mean-removed action signal that lies
 //  at

@@ -1,10 +1,10 @@
 #pragma once
 // The Trainer: runs an agent on an env for a budget of env steps with the papers' evaluation protocol
 // (deterministic test episodes on a separate env instance at step 0 and every `eval_every` steps), writes the
-// run folder (design.md §7), checkpoints atomically every `checkpoint_every` steps and on SIGINT/SIGTERM, and
-// resumes exactly: everything the loop mutates lives in TrainerState, which the checkpoint serialises whole
-// together with the agent's and the env's state, so a resumed run writes the same metrics as an uninterrupted
-// one.
+// run folder (docs/usage.md, "The run folder"), checkpoints atomically every `checkpoint_every` steps and on
+// SIGINT/SIGTERM, and resumes exactly: everything the loop mutates lives in TrainerState, which the
+// checkpoint serialises whole together with the agent's and the env's state, so a resumed run writes the same
+// metrics as an uninterrupted one.
 #include <cstdint>
 #include <limits>
 #include <memory>

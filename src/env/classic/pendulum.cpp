@@ -1,4 +1,5 @@
-// Pendulum-v1 (Gymnasium classic_control/pendulum.py), with the time divisor of design.md §4.
+// Pendulum-v1 (Gymnasium classic_control/pendulum.py), with the time divisor d (docs/envs-classic.md,
+// "Pendulum").
 #include "finerl/env/classic/pendulum.hpp"
 
 #include <algorithm>

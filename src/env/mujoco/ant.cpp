@@ -1,8 +1,9 @@
 // Ant-v4: quadruped on a free joint. obs = [qpos[2:] (z, quat, 8 joints), qvel (14)] (+ 84 clipped cfrc_ext
 // with use_contact_forces); reward = Δx/dt + 1 − 0.5·||a||² (− 5e-4·||clip(cfrc_ext, ±1)||²); terminated when
-// the state is not finite or the torso z ∉ [0.2, 1.0] (anchors.md §1.1). The torso x, y come from the free
-// joint's qpos (= the torso frame position; v5 does the same): v4 reads data.xpos after stepping, which lags
-// one mj_step behind qpos.
+// the state is not finite or the torso z ∉ [0.2, 1.0] (Gymnasium's ant_v4.py; docs/envs.md, "Ant"). The
+// torso x, y come from the free joint's qpos (= the torso frame position). v4 reads data.xpos after stepping
+// instead; with the Ant's RK4 integrator that is the kinematics of the last RK4 stage, close to the new qpos
+// but not equal to it (docs/envs.md, "Where finerl differs from Gymnasium v4", item 2).
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // HalfCheetah-v4: planar quadruped-like runner. obs = [qpos[1:] (8), qvel (9)]; reward = Δx/dt − 0.1·||a||²;
-// never terminates (anchors.md §1.1).
+// never terminates (Gymnasium's half_cheetah_v4.py; docs/envs.md, "HalfCheetah").
 #include "finerl/env/mujoco/robots.hpp"
 #include "models.hpp"
 

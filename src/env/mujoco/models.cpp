@@ -1,6 +1,7 @@
 // The robots' MJCF, embedded so a run needs no model file on disk. Written in local coordinates from the
-// facts of Gymnasium's v4 assets (anchors.md §1.2): same bodies, joints, geoms, defaults, actuators, timestep
-// and integrator. The <asset>/<visual> parts only affect rendering.
+// facts of Gymnasium's v4 assets (Farama-Foundation/Gymnasium, gymnasium/envs/mujoco/assets/*.xml): same
+// bodies, joints, geoms, defaults, actuators, timestep and integrator (docs/envs.md, "Same physics as
+// Gymnasium"). The <asset>/<visual> parts only affect rendering.
 #include "models.hpp"
 
 #include <string>

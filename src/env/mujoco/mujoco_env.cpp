@@ -117,7 +117,8 @@ bool MujocoEnv::state_is_bad() const {
 StepResult MujocoEnv::step(std::span<const float> action) {
   check_action(spec_, action);  // size and finiteness: a NaN/inf action is a caller bug
   for (size_t i = 0; i < ctrl_.size(); ++i) {
-    // The env clips before applying (design.md §3); the wrappers hand the native box through unclipped.
+    // The env clips before applying (docs/envs.md, "Common semantics"); the wrappers hand the native box
+    // through unclipped.
     ctrl_[i] = std::clamp(static_cast<double>(action[i]), static_cast<double>(spec_.action.low[i]),
                           static_cast<double>(spec_.action.high[i]));
     d_->ctrl[i] = ctrl_[i];
@@ -147,8 +148,8 @@ StepResult MujocoEnv::step(std::span<const float> action) {
   bool terminated = false;
   const double reward = post_step(d_, ctrl_, spec_.dt, info_values_.data(), terminated);
   for (size_t i = 0; i < info_.size(); ++i) {
-    // Reward terms are divided by d (design.md §4); physical quantities (x_velocity ...) are reported as they
-    // are.
+    // Reward terms are divided by d (docs/envs.md, "Time divisor d"); physical quantities (x_velocity ...)
+    // are reported as they are.
     const bool is_reward_term = info_[i].name.starts_with("reward_");
     info_[i].value = is_reward_term ? info_values_[i] * reward_scale_ : info_values_[i];
   }

@@ -1,6 +1,7 @@
-// OSMesa offscreen rendering (toolchain.md §5): MuJoCo 2.2.2 resolves its GL entry points at run time, so we
-// only create and bind a context before mjr_makeContext. Speed settings: shadow map 1024, no multisampling
-// (shadows and multisampling dominate the software-rendering cost).
+// OSMesa offscreen rendering (docs/envs.md, "Rendering and video"): libmujoco 2.2.2 links no GL library and
+// resolves its GL entry points at run time, so we only create and bind a context before mjr_makeContext.
+// Speed settings: shadow map 1024, no multisampling (shadows and multisampling dominate the
+// software-rendering cost).
 #include "render.hpp"
 
 #include <algorithm>

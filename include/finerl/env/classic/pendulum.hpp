@@ -1,10 +1,10 @@
 #pragma once
-// Pendulum-v1, exactly as Gymnasium's classic_control/pendulum.py (anchors.md §1.4), computed in double:
+// Pendulum-v1, exactly as Gymnasium's classic_control/pendulum.py (docs/envs-classic.md), computed in double:
 //   u = clip(u, -2, 2); cost = angle_normalize(th)^2 + 0.1 thdot^2 + 0.001 u^2 (pre-step state);
 //   thdot' = clip(thdot + (3g/(2l) sin th + 3/(m l^2) u) dt, -8, 8); th' = th + thdot' dt (semi-implicit
 //   Euler); obs = [cos th', sin th', thdot'] (float32); reward = -cost; reset th ~ U(-pi, pi), thdot ~ U(-1,
 //   1).
-// Time divisor d (design.md §4): dt = 0.05 / d, episode limit 200 d, reward -cost / d.
+// Time divisor d (docs/envs-classic.md, "Pendulum"): dt = 0.05 / d, episode limit 200 d, reward -cost / d.
 // This is the bare env: native action box [-2, 2], no time limit (make_env adds TimeLimit and RescaleAction).
 #include <array>
 

@@ -4,9 +4,9 @@
 // handed out as float, per-step reward terms in info(), offscreen rendering (OSMesa) with the model's
 // tracking camera.
 //
-// Time divisor d (design.md §4): the physics timestep is divided by d with the same frame skip, so the
-// control period is dt/d; the time limit is 1000·d steps; every per-step reward term is divided by d, so
-// returns stay on the d = 1 scale.
+// Time divisor d (docs/envs.md, "Time divisor d"): the physics timestep is divided by d with the same frame
+// skip, so the control period is dt/d; the time limit is 1000·d steps; every per-step reward term is divided
+// by d, so returns stay on the d = 1 scale.
 //
 // A blown-up simulation (MuJoCo's bad-qpos/qvel/qacc warnings, which make MuJoCo reset the data, or a
 // non-finite state) ends the episode: StepResult.unstable = terminated = true, reward 0, and the observation
