@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/train/report.hpp"
+#include "help_text.hpp"
 
 namespace finerl::cli {
 namespace {
@@ -16,6 +17,12 @@ struct ReportArgs {
 };
 
 int run(const ReportArgs& a) {
+  ReportOptions opt;
+  opt.out_dir = a.out;
+  opt.plots = !a.no_plots;
+  opt.python = a.python;
+  opt.title = a.title;
+  check_report_options(opt);  // --out inside a run folder, a missing --python: before reading anything
   const auto dirs = find_runs(a.runs);
   if (dirs.empty())
     throw UsageError("--runs: no run folders (config.yaml + metrics.csv) found below the given paths");
@@ -30,11 +37,6 @@ int run(const ReportArgs& a) {
   if (runs.empty())
     throw UsageError("--runs: none of the " + std::to_string(dirs.size()) + " run folders could be read");
   const auto groups = analyse_runs(runs);
-  ReportOptions opt;
-  opt.out_dir = a.out;
-  opt.plots = !a.no_plots;
-  opt.python = a.python;
-  opt.title = a.title;
   const ReportFiles files = write_report(groups, opt);
   std::printf("report: %zu runs, %zu groups -> %s/report.md (%zu figures)\n", runs.size(), groups.size(),
               a.out.c_str(), files.pngs.size());
@@ -49,10 +51,13 @@ const CommandRegistrar reg{
        sub.add_option("--runs", a->runs, "Run folders or folders containing them")
            ->required()
            ->expected(1, -1);
-       sub.add_option("--out", a->out, "Report folder (created)")->required();
-       sub.add_option("--title", a->title, "Title of report.md");
-       sub.add_option("--python", a->python, "Python with matplotlib (default /usr/bin/python3)");
-       sub.add_flag("--no-plots", a->no_plots, "Write tables and curves.json only");
+       sub.add_option("--out", a->out, "Report folder (created; not inside a run folder)")->required();
+       sub.add_option("--title", a->title, with_default("Title of report.md", a->title));
+       sub.add_option("--python", a->python,
+                      "Python with matplotlib, a path or a name on PATH [default: /usr/bin/python3 if it "
+                      "exists, else python3 on PATH]");
+       sub.add_flag("--no-plots", a->no_plots,
+                    "Write tables and curves.json only (no figures) [default: off]");
        return std::function<int()>([a] { return run(*a); });
      }}};
 

@@ -193,7 +193,7 @@ std::string GroupResult::task() const {
 }
 
 std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
-  // Buckets by (env, d, algo); inside, the differing non-bookkeeping keys form the variant.
+  // Buckets by (env, d, algo); inside, the differing non-bookkeeping keys form the groups.
   std::map<std::tuple<std::string, int, std::string>, std::vector<const RunData*>> buckets;
   for (const auto& r : runs) buckets[{r.env, r.time_divisor, r.algo}].push_back(&r);
   std::vector<GroupResult> out;
@@ -211,16 +211,60 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
         if (!same) differing.insert(k);
       }
     }
-    std::map<std::string, std::vector<const RunData*>> by_variant;
+    // A group is one combination of values of the differing keys; its label names only as many of them as
+    // are needed to tell the groups apart (a preset or a sweep moves many keys together: one of them suffices).
+    auto value_of = [](const RunData* r, const std::string& k) {
+      const auto it = r->config.find(k);
+      if (it == r->config.end()) return std::string("-");
+      return it->second.empty() ? std::string("\"\"") : it->second;
+    };
+    auto tuple_of = [&](const RunData* r, const std::vector<std::string>& ks) {
+      std::vector<std::string> t;
+      for (const auto& k : ks) t.push_back(value_of(r, k));
+      return t;
+    };
+    auto distinct = [&](const std::vector<std::string>& ks) {
+      std::set<std::vector<std::string>> s;
+      for (const auto* r : members) s.insert(tuple_of(r, ks));
+      return s.size();
+    };
+    const std::vector<std::string> all_differing(differing.begin(), differing.end());
+    const size_t n_groups = distinct(all_differing);
+    std::vector<std::string> candidates = all_differing;
+    std::vector<size_t> n_values;
+    for (const auto& k : candidates) n_values.push_back(distinct({k}));
+    std::vector<size_t> order(candidates.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      const bool pa = candidates[a] == "run.preset", pb = candidates[b] == "run.preset";
+      if (pa != pb) return pa;           // a preset names many keys at once
+      return n_values[a] > n_values[b];  // then the keys that split the most
+    });
+    std::vector<std::string> named;
+    for (size_t i : order) {
+      if (distinct(named) == n_groups) break;
+      std::vector<std::string> with = named;
+      with.push_back(candidates[i]);
+      if (distinct(with) > distinct(named)) named = with;
+    }
+    std::sort(named.begin(), named.end());
     const std::string algo_prefix = std::get<2>(key) + ".";
-    for (const auto* r : members) {
+    auto short_name = [&](const std::string& k) {
+      if (k.rfind(algo_prefix, 0) == 0) return k.substr(algo_prefix.size());
+      if (k.rfind("run.", 0) == 0) return k.substr(4);
+      return k;
+    };
+    auto describe = [&](const RunData* r, const std::vector<std::string>& ks) {
       std::string v;
-      for (const auto& k : differing) {
-        const auto it = r->config.find(k);
-        const std::string name = k.rfind(algo_prefix, 0) == 0 ? k.substr(algo_prefix.size()) : k;
-        v += (v.empty() ? "" : ", ") + name + "=" + (it == r->config.end() ? "-" : it->second);
-      }
+      for (const auto& k : ks) v += (v.empty() ? "" : ", ") + short_name(k) + "=" + value_of(r, k);
+      return v;
+    };
+    std::map<std::string, std::vector<const RunData*>> by_variant;
+    std::map<std::string, std::string> diff_of;
+    for (const auto* r : members) {
+      const std::string v = describe(r, named);
       by_variant[v].push_back(r);
+      diff_of[v] = describe(r, all_differing);
     }
     for (const auto& [variant, rs] : by_variant) {
       GroupResult g;
@@ -228,6 +272,7 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
       g.time_divisor = std::get<1>(key);
       g.algo = std::get<2>(key);
       g.variant = variant;
+      g.config_diff = diff_of[variant];
       std::vector<std::vector<double>> step_lists;
       double last = 0.0;
       g.dt = kNaN;

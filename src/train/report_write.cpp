@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "finerl/core/error.hpp"
 #include "finerl/train/plan.hpp"
 #include "finerl/train/report.hpp"
@@ -27,10 +29,18 @@ std::string fmt_num(double v, const char* f) {
   return buf;
 }
 
-// "12.3 ± 4.5"; "–" when no run has the value.
+// "12.3 ± 4.5"; "12.3" from a single run (no spread to show); "–" when no run has the value.
 std::string fmt_stat(const Stat& s, const char* f) {
   if (s.n == 0) return "–";
+  if (s.n == 1) return fmt_num(s.mean, f);
   return fmt_num(s.mean, f) + " ± " + fmt_num(s.std, f);
+}
+
+// CSV text field: quoted, inner quotes doubled.
+std::string csv_text(const std::string& v) {
+  std::string out = "\"";
+  for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 // CSV number: full precision, empty when missing.
@@ -64,17 +74,24 @@ const std::vector<Metric>& metrics() {
   return m;
 }
 
-// Best mean among the given stats (NaN if none has data).
+// Best mean among the given stats; NaN (nothing to bold) unless at least two of them have data.
 double best_of(const std::vector<Stat>& stats, bool higher) {
   double best = std::nan("");
-  for (const auto& s : stats)
-    if (s.n > 0 && (std::isnan(best) || (higher ? s.mean > best : s.mean < best))) best = s.mean;
-  return best;
+  int with_data = 0;
+  for (const auto& s : stats) {
+    if (s.n == 0) continue;
+    ++with_data;
+    if (std::isnan(best) || (higher ? s.mean > best : s.mean < best)) best = s.mean;
+  }
+  return with_data >= 2 ? best : std::nan("");
 }
 
-std::string cell(const Stat& s, const char* f, double best) {
-  const std::string t = fmt_stat(s, f);
-  return (s.n > 0 && s.mean == best) ? "**" + t + "**" : t;
+// A table cell: fmt_stat, " (n=k)" appended when k == mark_n, bold when the mean is the column's best.
+std::string cell(const Stat& s, const char* f, double best, int mark_n) {
+  std::string t = fmt_stat(s, f);
+  if (s.n > 0 && s.mean == best) t = "**" + t + "**";
+  if (s.n > 0 && s.n == mark_n) t += " (n=" + std::to_string(s.n) + ")";
+  return t;
 }
 
 std::string md_escape(const std::string& s) {
@@ -104,7 +121,7 @@ std::string matrix_md(const std::vector<GroupResult>& gs, const std::vector<std:
     md += "| " + md_escape(l) + " |";
     for (const auto& t : tasks) {
       md += ' ';
-      if (at.count({l, t})) md += cell(m.get(*at[{l, t}]), m.fmt, best[t]);
+      if (at.count({l, t})) md += cell(m.get(*at[{l, t}]), m.fmt, best[t], /*mark_n=*/1);
       md += " |";
     }
     md += "\n";
@@ -120,7 +137,7 @@ std::string matrix_csv(const std::vector<GroupResult>& gs, const std::vector<std
   for (const auto& t : tasks) csv += "," + t + "_mean," + t + "_std," + t + "_n";
   csv += "\n";
   for (const auto& l : labels) {
-    csv += "\"" + l + "\"";
+    csv += csv_text(l);
     for (const auto& t : tasks) {
       if (!at.count({l, t})) {
         csv += ",,,0";
@@ -140,7 +157,7 @@ std::string matrix_csv(const std::vector<GroupResult>& gs, const std::vector<std
 std::string task_md(const std::vector<const GroupResult*>& gs) {
   std::string md = "| Algorithm |";
   for (const auto& m : metrics()) md += std::string(" ") + m.header + " |";
-  md += " Runs (finished) | Final step |\n|---|";
+  md += " Seeds (finished) | Final step |\n|---|";
   for (size_t i = 0; i < metrics().size(); ++i) md += "---|";
   md += "---|---|\n";
   std::vector<double> best;
@@ -153,7 +170,10 @@ std::string task_md(const std::vector<const GroupResult*>& gs) {
     md += "| " + md_escape(g->label()) + " |";
     for (size_t i = 0; i < metrics().size(); ++i) {
       md += ' ';
-      md += cell(metrics()[i].get(*g), metrics()[i].fmt, best[i]);
+      // The seed count column gives n; a cell from fewer runs (unfinished ones) says how many.
+      const Stat s = metrics()[i].get(*g);
+      const int seeds = static_cast<int>(g->run_dirs.size());
+      md += cell(s, metrics()[i].fmt, best[i], s.n != seeds ? s.n : -1);
       md += " |";
     }
     md += " " + std::to_string(g->run_dirs.size()) + " (" + std::to_string(g->finished) + ") | " +
@@ -166,15 +186,15 @@ std::string results_csv(const std::vector<GroupResult>& gs) {
   std::string csv =
       "env,time_divisor,algo,variant,runs,finished,final_step,final_mean,final_std,final_n,aulc_mean,aulc_"
       "std,"
-      "smoothness_mean,smoothness_std,hf_share_mean,hf_share_std,success_mean,success_std\n";
+      "smoothness_mean,smoothness_std,hf_share_mean,hf_share_std,success_mean,success_std,config_diff\n";
   for (const auto& g : gs) {
-    csv += g.env + "," + std::to_string(g.time_divisor) + "," + g.algo + ",\"" + g.variant + "\"," +
+    csv += g.env + "," + std::to_string(g.time_divisor) + "," + g.algo + "," + csv_text(g.variant) + "," +
            std::to_string(g.run_dirs.size()) + "," + std::to_string(g.finished) + "," +
            csv_num(g.steps.empty() ? 0.0 : g.steps.back()) + "," + csv_num(g.final_return.mean) + "," +
            csv_num(g.final_return.std) + "," + std::to_string(g.final_return.n) + "," + csv_num(g.aulc.mean) +
            "," + csv_num(g.aulc.std) + "," + csv_num(g.smoothness.mean) + "," + csv_num(g.smoothness.std) +
            "," + csv_num(g.hf_share.mean) + "," + csv_num(g.hf_share.std) + "," + csv_num(g.success.mean) +
-           "," + csv_num(g.success.std) + "\n";
+           "," + csv_num(g.success.std) + "," + csv_text(g.config_diff) + "\n";
   }
   return csv;
 }
@@ -198,9 +218,42 @@ nlohmann::json curve_json(const GroupResult& g, const std::string& label) {
   return j;
 }
 
+// Legend labels of one figure: what tells its groups apart. When all groups share one algorithm, the
+// algorithm goes to the title (common = ", acerac") and the legend names the variant (and d) only.
+struct FigureLabels {
+  std::vector<std::string> labels;
+  std::string common;
+};
+FigureLabels figure_labels(const std::vector<const GroupResult*>& gs, bool with_d) {
+  std::set<std::string> algos;
+  for (const auto* g : gs) algos.insert(g->algo);
+  const bool one_algo = algos.size() == 1 && gs.size() > 1;
+  FigureLabels fl;
+  if (one_algo) fl.common = ", " + gs.front()->algo;
+  for (const auto* g : gs) {
+    std::string l = one_algo ? g->variant : g->label();
+    if (with_d) l += (l.empty() ? "" : " ") + std::string("d=") + std::to_string(g->time_divisor);
+    fl.labels.push_back(l.empty() ? g->algo : l);
+  }
+  return fl;
+}
+
 std::string default_python() {
   if (fs::exists("/usr/bin/python3")) return "/usr/bin/python3";
   return "python3";
+}
+
+bool executable_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+// A run folder as the trainer leaves it: config.yaml plus metrics.csv, status.json or checkpoints/.
+bool is_run_folder(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p / "config.yaml", ec) &&
+         (fs::exists(p / "metrics.csv", ec) || fs::exists(p / "status.json", ec) ||
+          fs::is_directory(p / "checkpoints", ec));
 }
 
 std::string read_tail(const fs::path& p, size_t max_chars) {
@@ -213,7 +266,37 @@ std::string read_tail(const fs::path& p, size_t max_chars) {
 
 }  // namespace
 
+void check_report_options(const ReportOptions& opt) {
+  if (opt.out_dir.empty()) throw UsageError("--out: the report folder is empty");
+  std::error_code ec;
+  fs::path abs = fs::weakly_canonical(fs::absolute(opt.out_dir), ec);
+  if (ec) abs = fs::absolute(opt.out_dir).lexically_normal();
+  for (fs::path p = abs;; p = p.parent_path()) {
+    if (is_run_folder(p))
+      throw UsageError("--out " + opt.out_dir + ": " + p.string() +
+                       " is a run folder (it holds config.yaml); write the report outside run folders");
+    if (p == p.parent_path()) break;
+  }
+  if (!opt.python.empty()) (void)python_interpreter(opt.python);
+}
+
+std::string python_interpreter(const std::string& python) {
+  if (python.empty()) return default_python();
+  if (python.find('/') != std::string::npos) {
+    std::error_code ec;
+    if (!fs::exists(python, ec)) throw UsageError("--python " + python + ": no such file");
+    if (!executable_file(python)) throw UsageError("--python " + python + ": not an executable file");
+    return python;
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+    if (!d.empty() && executable_file(fs::path(d) / python)) return python;
+  throw UsageError("--python " + python + ": not found on PATH");
+}
+
 ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOptions& opt) {
+  check_report_options(opt);
   const fs::path out = opt.out_dir;
   std::error_code ec;
   fs::create_directories(out / "tables", ec);
@@ -250,23 +333,26 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   for (const auto& t : tasks) {
     nlohmann::json tj;
     const auto& gs = by_task[t];
+    const FigureLabels fl = figure_labels(gs, /*with_d=*/false);
     tj["title"] = gs.front()->env + ", time divisor d = " + std::to_string(gs.front()->time_divisor) +
-                  " (mean ± 1 std over seeds)";
+                  fl.common + " (mean ± 1 std over seeds)";
     tj["file"] = "curves/" + t + ".png";
     tj["groups"] = nlohmann::json::array();
-    for (const auto* g : gs) tj["groups"].push_back(curve_json(*g, g->label()));
+    for (size_t i = 0; i < gs.size(); ++i) tj["groups"].push_back(curve_json(*gs[i], fl.labels[i]));
     cj["tasks"].push_back(tj);
   }
   std::vector<std::string> env_figs;
   for (const auto& [env, ds] : divisors_of_env) {
     if (ds.size() < 2) continue;
     nlohmann::json ej;
-    ej["title"] = env + ": all time divisors over physical time (mean ± 1 std)";
+    std::vector<const GroupResult*> gs;
+    for (const auto& g : groups)
+      if (g.env == env) gs.push_back(&g);
+    const FigureLabels fl = figure_labels(gs, /*with_d=*/true);
+    ej["title"] = env + fl.common + ": all time divisors over physical time (mean ± 1 std)";
     ej["file"] = "curves/" + env + "-all-d.png";
     ej["groups"] = nlohmann::json::array();
-    for (const auto& g : groups)
-      if (g.env == env)
-        ej["groups"].push_back(curve_json(g, g.label() + " d=" + std::to_string(g.time_divisor)));
+    for (size_t i = 0; i < gs.size(); ++i) ej["groups"].push_back(curve_json(*gs[i], fl.labels[i]));
     cj["envs"].push_back(ej);
     env_figs.push_back(env);
   }
@@ -276,7 +362,7 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   ReportFiles files;
   if (opt.plots && !groups.empty()) {
     for (const auto& t : tasks) fs::remove(out / "curves" / (t + ".png"), ec);
-    const std::string py = opt.python.empty() ? default_python() : opt.python;
+    const std::string py = python_interpreter(opt.python);
     const std::string cmd = shell_quote(py) + " " + shell_quote((out / "plot.py").string()) + " " +
                             shell_quote((out / "curves.json").string()) + " > " +
                             shell_quote((out / "plot.log").string()) + " 2>&1";
@@ -296,10 +382,11 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   std::string md = "# " + opt.title + "\n\n";
   md += std::to_string(n_runs) + " runs in " + std::to_string(groups.size()) + " groups over " +
         std::to_string(tasks.size()) +
-        " tasks. Values are mean ± std (population std, ddof = 0) over seeds; **bold** = best in its column "
+        " tasks. Values are mean ± std (population std, ddof = 0) over seeds; a value without ± comes from a "
+        "single run (n=1). **Bold** = best in its column when the column compares two or more groups "
         "(highest return, AULC and success rate; lowest action change and high-frequency share). Final "
-        "return = "
-        "the evaluation return at the last point of the common step grid; AULC = average of the trapezoids "
+        "return = the evaluation return at the last point of the common step grid; AULC = average of the "
+        "trapezoids "
         "(v_k + v_{k+1}) / 2 over the grid, i.e. the mean return over training (acer_family.md §7). "
         "Smoothness columns: mean ‖a_t − a_{t−1}‖² and share of action spectral energy above the cutoff "
         "frequency, at the final evaluation. Format: docs/report.md.\n\n";
@@ -323,6 +410,7 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
     md += "<details><summary>runs</summary>\n\n";
     for (const auto* g : gs) {
       md += "- " + md_escape(g->label()) + ":";
+      if (g->config_diff != g->variant) md += " " + md_escape(g->config_diff) + ";";
       for (const auto& d : g->run_dirs) md += " `" + d + "`";
       md += "\n";
     }

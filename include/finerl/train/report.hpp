@@ -5,9 +5,9 @@
 // tools/visualise.py):
 //
 //  * Groups: runs with equal (run.algo, run.env, env.time_divisor) and equal resolved config apart from seeds
-//  and
-//    bookkeeping keys (threads, output folder ...). Keys whose values differ inside an (algo, env, d) bucket
-//    name the group's variant, e.g. "e0=2, te=3e4".
+//    and bookkeeping keys (threads, output folder ...). Of the keys whose values differ inside an (algo, env,
+//    d) bucket, the variant names the fewest needed to tell the bucket's groups apart (the preset first, then
+//    the keys with the most values), e.g. "e0=2, t_e=3e4"; config_diff lists all of them.
 //  * Step grid of a group: g_k = k * delta, delta = the most common interval between evaluations. The value
 //  of a
 //    run at g_k is its last evaluation with env_step in (g_k - delta, g_k] (an evaluation at step x lands on
@@ -54,7 +54,9 @@ struct Stat {
 Stat stat_of(const std::vector<double>& per_run);  // population std over the finite entries
 
 struct GroupResult {
-  std::string algo, env, variant;
+  std::string algo, env;
+  std::string variant;      // "e0=2, t_e=3e4": the differing keys needed to tell the groups apart ("" if one)
+  std::string config_diff;  // every key that differs inside the bucket, with this group's values
   int time_divisor = 1;
   std::vector<std::string> run_dirs;
   int finished = 0;           // runs whose status is "finished"
@@ -81,6 +83,12 @@ struct ReportFiles {
   std::vector<std::string> pngs;  // written figures (relative to out_dir)
   std::string plot_error;         // why figures are missing ("" if fine)
 };
+// Throws UsageError (naming the path) when opt.out_dir is a run folder or lies inside one (a folder with
+// config.yaml and metrics.csv, status.json or checkpoints/), or when opt.python is given and is not an
+// executable file (a path) or not on PATH (a bare name). write_report() checks this before writing anything.
+void check_report_options(const ReportOptions& opt);
+// The interpreter to run: opt.python checked as above, or the default.
+std::string python_interpreter(const std::string& python);
 ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOptions& opt);
 
 // The plotting script that write_report() saves as <out>/plot.py and runs (embedded, so it works installed).
