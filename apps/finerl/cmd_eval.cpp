@@ -7,6 +7,8 @@
 #include "finerl/core/archive.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/train/evaluate.hpp"
+#include "help_text.hpp"
+#include "returns_text.hpp"
 #include "run_setup.hpp"
 
 namespace finerl::cli {
@@ -25,8 +27,7 @@ int run_eval(const EvalArgs& a) {
   std::vector<float> scratch;
   const auto res =
       evaluate_policy(*r.env, *r.agent, a.episodes, seeds, default_hf_cutoff_hz(r.env->spec()), scratch);
-  std::string rets;
-  for (double x : res.returns) rets += fmt::format("{}{:.2f}", rets.empty() ? "" : ", ", x);
+  const std::string rets = format_returns(res.returns);
   std::printf(
       "%s on %s (%s checkpoint), %d episodes: return %.2f ± %.2f, length %.1f, smoothness %.4g, "
       "hf share %.4g\nreturns: [%s]\n",
@@ -40,15 +41,16 @@ int run_eval(const EvalArgs& a) {
   return 0;
 }
 
-const CommandRegistrar reg{{"eval", "Evaluate a trained run's deterministic policy", 20, [](CLI::App& sub) {
-                              auto a = std::make_shared<EvalArgs>();
-                              sub.add_option("--run", a->run, "Run folder")->required();
-                              sub.add_option("--episodes", a->episodes, "Number of test episodes");
-                              sub.add_option("--checkpoint", a->checkpoint, "best | latest")
-                                  ->check(CLI::IsMember({"best", "latest"}));
-                              sub.add_option("--seed", a->seed, "Seed of the evaluation env resets");
-                              return std::function<int()>([a] { return run_eval(*a); });
-                            }}};
+const CommandRegistrar reg{
+    {"eval", "Evaluate a trained run's deterministic policy", 20, [](CLI::App& sub) {
+       auto a = std::make_shared<EvalArgs>();
+       sub.add_option("--run", a->run, "Run folder")->required();
+       sub.add_option("--episodes", a->episodes, with_default("Number of test episodes", a->episodes));
+       sub.add_option("--checkpoint", a->checkpoint, with_default("best | latest", a->checkpoint))
+           ->check(CLI::IsMember({"best", "latest"}));
+       sub.add_option("--seed", a->seed, with_default("Seed of the evaluation env resets", a->seed));
+       return std::function<int()>([a] { return run_eval(*a); });
+     }}};
 
 }  // namespace
 }  // namespace finerl::cli

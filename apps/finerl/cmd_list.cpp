@@ -4,7 +4,7 @@
 #include "commands.hpp"
 #include "finerl/algo/presets.hpp"
 #include "finerl/algo/registry.hpp"
-#include "finerl/env/env.hpp"
+#include "finerl/env/registry.hpp"
 
 namespace finerl::cli {
 namespace {
@@ -15,7 +15,8 @@ const CommandRegistrar reg{{"list", "List registered envs, algorithms or presets
                                   ->check(CLI::IsMember({"envs", "algos", "presets"}));
                               return std::function<int()>([what] {
                                 if (*what == "envs") {
-                                  for (const auto& n : list_envs()) std::printf("%s\n", n.c_str());
+                                  for (const auto& e : env_registry())
+                                    std::printf("%-12s %s\n", e.name.c_str(), e.description.c_str());
                                 } else if (*what == "algos") {
                                   for (const auto& a : list_agents())
                                     std::printf("%-12s %s\n", a.name.c_str(), a.description.c_str());

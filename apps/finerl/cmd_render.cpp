@@ -1,9 +1,14 @@
 // finerl render: plays a trained run's deterministic policy and writes an H.264 MP4 (through ffmpeg) and/or
 // one frame as PNG. Frames are rendered offscreen (OSMesa) every `stride` env steps so that the video plays
 // in real time at no more than --fps frames per second, whatever the time divisor.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -14,6 +19,8 @@
 #include "finerl/core/error.hpp"
 #include "finerl/core/rng.hpp"
 #include "finerl/env/video.hpp"
+#include "help_text.hpp"
+#include "returns_text.hpp"
 #include "run_loader.hpp"
 
 namespace finerl::cli {
@@ -24,12 +31,32 @@ struct RenderArgs {
   int episodes = 1, width = 480, height = 360;
   double fps = 30.0, frame_time = 1.0;
   long long seed = 12345;
+  const CLI::Option* frame_time_option = nullptr;  // to tell an explicit --frame-time from the default
+  bool frame_time_given() const { return frame_time_option && frame_time_option->count() > 0; }
 };
 
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g s", s);
+  return buf;
+}
+
+// The output file can be created (or appended to) now: fails before anything is loaded or rendered. A file
+// created by the probe is removed again.
 void check_writable(const std::string& path, const char* flag) {
-  const auto parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent))
+  namespace fs = std::filesystem;
+  const auto parent = fs::absolute(path).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec))
     throw UsageError(std::string(flag) + " " + path + ": folder " + parent.string() + " does not exist");
+  if (fs::is_directory(path, ec)) throw UsageError(std::string(flag) + " " + path + " is a folder");
+  const bool existed = fs::exists(path, ec);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw IoError(std::string(flag) + " " + path + ": cannot write in " + parent.string() + " (" +
+                  std::strerror(errno) + ")");
+  ::close(fd);
+  if (!existed) fs::remove(path, ec);
 }
 
 int run_render(const RenderArgs& a) {
@@ -56,6 +83,11 @@ int run_render(const RenderArgs& a) {
   const int stride = std::max(1, static_cast<int>(std::ceil(1.0 / (dt * a.fps) - 1e-9)));
   const double video_fps = 1.0 / (dt * stride);  // real-time playback
   const int frame_step = static_cast<int>(std::lround(a.frame_time / dt));
+  const int limit = env.spec().max_episode_steps;  // 0: none
+  if (!a.frame.empty() && a.frame_time_given() && limit > 0 && frame_step > limit)
+    throw UsageError("--frame-time " + seconds(a.frame_time) +
+                     " is past the end of the episode: " + r.env_name + " episodes last " +
+                     seconds(limit * dt) + " (" + std::to_string(limit) + " steps of " + seconds(dt) + ")");
 
   // If ffmpeg dies, a write to its pipe must fail with an error message, not kill the process with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
@@ -64,17 +96,36 @@ int run_render(const RenderArgs& a) {
   Rng seeds = Rng::derive(static_cast<uint64_t>(a.seed), "render-cli");
   std::vector<float> action(env.spec().action.dim());
   std::vector<double> returns;
-  Frame frame, still;
-  bool still_done = false;
-  auto grab = [&](int step, bool last) {
+  Frame frame;
+  bool still_done = a.frame.empty();
+  std::string still_note;
+  // Video frames every `stride` steps and at the episode's end; the still at frame_step of episode 1 (or at
+  // its end when it ends sooner: an error for an explicit --frame-time, the last frame for the default).
+  auto grab = [&](int step, bool done) {
+    const bool video_frame = video && (step % stride == 0 || done);
+    const bool still_frame = !still_done && (step >= frame_step || done);
+    if (!video_frame && !still_frame) return;
     if (!env.render(a.width, a.height, frame))
       throw EnvError("env " + r.env_name +
                      " cannot render (no offscreen GL context: is libOSMesa installed?)");
-    if (video) video->write(frame);
-    if (!a.frame.empty() && !still_done && (step >= frame_step || last)) {
-      write_png(a.frame, frame);
-      still_done = true;
+    if (video_frame) video->write(frame);
+    if (!still_frame) return;
+    if (step < frame_step) {
+      const std::string ended = "episode 1 ended after " + seconds(step * dt) + " (" + std::to_string(step) +
+                                " steps), before " + seconds(a.frame_time);
+      if (a.frame_time_given()) {
+        if (video) {
+          video.reset();  // finish ffmpeg, then drop the partial video
+          std::error_code ec;
+          std::filesystem::remove(a.out, ec);
+        }
+        throw UsageError("--frame-time " + seconds(a.frame_time) +
+                         " is past the end of the episode: " + ended + "; nothing written");
+      }
+      still_note = " (" + ended + ": its last frame)";
     }
+    write_png(a.frame, frame);
+    still_done = true;
   };
   for (int ep = 0; ep < (video ? a.episodes : 1); ++ep) {
     std::span<const float> obs = env.reset(seeds.derive_seed());
@@ -89,7 +140,7 @@ int run_render(const RenderArgs& a) {
       ret += s.reward;
       ++step;
       done = s.terminated || s.truncated;
-      if (step % stride == 0 || done) grab(step, done);
+      grab(step, done);
     }
     returns.push_back(ret);
   }
@@ -98,11 +149,10 @@ int run_render(const RenderArgs& a) {
     std::printf("wrote %s: %s on %s (%s checkpoint), %d episode(s), %d frames %dx%d at %.4g fps\n",
                 a.out.c_str(), r.algo.c_str(), r.env_name.c_str(), a.checkpoint.c_str(), a.episodes,
                 video->frames(), a.width, a.height, video_fps);
-    std::string rets;
-    for (double x : returns) rets += (rets.empty() ? "" : ", ") + std::to_string(x);
-    std::printf("returns: [%s]\n", rets.c_str());
+    std::printf("returns: [%s]\n", format_returns(returns).c_str());
   }
-  if (!a.frame.empty()) std::printf("wrote %s (%dx%d)\n", a.frame.c_str(), a.width, a.height);
+  if (!a.frame.empty())
+    std::printf("wrote %s (%dx%d)%s\n", a.frame.c_str(), a.width, a.height, still_note.c_str());
   return 0;
 }
 
@@ -110,19 +160,24 @@ const CommandRegistrar reg{
     {"render", "Render a trained run's deterministic policy to MP4 / PNG", 30, [](CLI::App& sub) {
        auto a = std::make_shared<RenderArgs>();
        sub.add_option("--run", a->run, "Run folder")->required();
-       sub.add_option("--out", a->out, "Output video (H.264 MP4, needs ffmpeg)");
-       sub.add_option("--episodes", a->episodes, "Episodes in the video");
-       sub.add_option("--checkpoint", a->checkpoint, "best | latest")
+       sub.add_option("--out", a->out, "Output video (H.264 MP4, needs ffmpeg) [default: none]");
+       sub.add_option("--episodes", a->episodes, with_default("Episodes in the video", a->episodes));
+       sub.add_option("--checkpoint", a->checkpoint, with_default("best | latest", a->checkpoint))
            ->check(CLI::IsMember({"best", "latest"}));
-       sub.add_option("--frame", a->frame,
-                      "Also write one frame (PNG), taken --frame-time seconds into episode 1");
-       sub.add_option("--frame-time", a->frame_time,
-                      "Physical time of the --frame image in seconds (default 1)");
-       sub.add_option("--width", a->width, "Frame width in pixels (default 480)");
-       sub.add_option("--height", a->height, "Frame height in pixels (default 360)");
+       sub.add_option(
+           "--frame", a->frame,
+           "Also write one frame (PNG), taken --frame-time seconds into episode 1 [default: none]");
+       a->frame_time_option = sub.add_option(
+           "--frame-time", a->frame_time,
+           with_default(
+               "Physical time of the --frame image in seconds; past the episode's end it is an error "
+               "(the default takes the last frame of a shorter episode)",
+               a->frame_time));
+       sub.add_option("--width", a->width, with_default("Frame width in pixels", a->width));
+       sub.add_option("--height", a->height, with_default("Frame height in pixels", a->height));
        sub.add_option("--fps", a->fps,
-                      "Highest video frame rate; frames are taken every k env steps (default 30)");
-       sub.add_option("--seed", a->seed, "Seed of the episode resets");
+                      with_default("Highest video frame rate; frames are taken every k env steps", a->fps));
+       sub.add_option("--seed", a->seed, with_default("Seed of the episode resets", a->seed));
        return std::function<int()>([a] { return run_render(*a); });
      }}};
 

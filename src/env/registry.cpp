@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <stdexcept>
 
 #include "finerl/core/error.hpp"
 #include "finerl/core/text.hpp"
@@ -18,6 +19,9 @@ std::vector<EnvFactoryEntry> build_registry() {
   std::vector<EnvFactoryEntry> all = classic_tasks();
   for (auto& e : mujoco_tasks()) all.push_back(std::move(e));
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  for (const auto& e : all)  // `finerl list envs` prints one line per env
+    if (e.description.empty() || e.description.find('\n') != std::string::npos)
+      throw std::logic_error("env registry: " + e.name + " needs a one-line description");
   return all;
 }
 

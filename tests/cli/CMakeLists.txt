@@ -5,3 +5,6 @@ set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600)
 add_test(NAME cli_install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set_tests_properties(cli_install_consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# What eval, render, report and list print (help defaults, env descriptions, returns) and the outputs they refuse.
+add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_outputs.sh $<TARGET_FILE:finerl>)
+set_tests_properties(cli_outputs PROPERTIES TIMEOUT 300)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
 
 #include "finerl/core/error.hpp"
 #include "finerl/env/registry.hpp"
@@ -15,6 +16,28 @@ TEST(Registry, ListsSortedCanonicalNames) {
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
   EXPECT_NE(std::find(names.begin(), names.end(), "Pendulum"), names.end());
   EXPECT_EQ(std::find(names.begin(), names.end(), "Pendulum-v1"), names.end());  // aliases are not listed
+}
+
+// `finerl list envs` prints each description on one line; the spec it ends with matches the env at d = 1.
+TEST(Registry, EveryEnvHasAOneLineDescriptionWithItsSpec) {
+  const std::regex spec_re(
+      R"(; obs (\d+), act (\d+), dt ([0-9.]+) s, (\d+) steps \(Gymnasium ([A-Za-z0-9]+-v\d)\)$)");
+  ASSERT_EQ(env_registry().size(), list_envs().size());
+  for (const auto& e : env_registry()) {
+    SCOPED_TRACE(e.name);
+    EXPECT_FALSE(e.description.empty());
+    EXPECT_EQ(e.description.find('\n'), std::string::npos);
+    EXPECT_LE(e.name.size() + 1 + e.description.size(), 110u);  // one terminal line
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(e.description, m, spec_re)) << e.description;
+    const auto env = make_env(e.name);
+    const EnvSpec& s = env->spec();
+    EXPECT_EQ(std::stoul(m[1]), s.observation.dim());
+    EXPECT_EQ(std::stoul(m[2]), s.action.dim());
+    EXPECT_DOUBLE_EQ(std::stod(m[3]), s.dt);
+    EXPECT_EQ(std::stoi(m[4]), s.max_episode_steps);
+    EXPECT_NE(std::find(e.aliases.begin(), e.aliases.end(), m[5].str()), e.aliases.end()) << m[5];
+  }
 }
 
 TEST(Registry, AliasesAndCaseInsensitiveNames) {

@@ -16,9 +16,16 @@ if command -v ffmpeg > /dev/null; then
   [ "${frames#h264,}" -gt 2 ] || { echo "too few frames: $frames"; exit 1; }
 fi
 set +e
+# An explicit --frame-time after episode 1 ended (this policy falls after about 1 s of its 8 s) is an error naming
+# when it ended, and leaves no partial video.
+video=(); command -v ffmpeg > /dev/null && video=(--out "$dir/late.mp4")
+"$finerl" render --run "$dir/run" --frame "$dir/late.png" "${video[@]}" --frame-time 7 --width 64 --height 48 \
+  2> "$dir/err0"; rc0=$?
 "$finerl" render --run "$dir/run" 2> "$dir/err1"; rc1=$?
 "$finerl" render --run "$dir/none" --out "$dir/x.mp4" 2> "$dir/err2"; rc2=$?
 set -e
+[ $rc0 -eq 2 ] && grep -Eq -- "--frame-time 7 s is past the end of the episode: episode 1 ended after [0-9.]+ s" "$dir/err0"
+[ ! -e "$dir/late.png" ] && [ ! -e "$dir/late.mp4" ]
 [ $rc1 -eq 2 ] && grep -q -- "--out" "$dir/err1"
 [ $rc2 -eq 2 ] && grep -q "not a finerl run folder" "$dir/err2"
 echo "render_cli: ok"

@@ -8,7 +8,7 @@ std::vector<EnvFactoryEntry> classic_tasks() {
   return {
       {"Pendulum",
        {"Pendulum-v1"},
-       "Gymnasium Pendulum-v1: swing up and balance; obs [cos, sin, thdot], torque in [-2, 2], 200 steps x d",
+       "swing up and balance a pendulum; obs 3, act 1, dt 0.05 s, 200 steps (Gymnasium Pendulum-v1)",
        [](const EnvOptions& o) { return std::make_unique<Pendulum>(o.time_divisor); }},
   };
 }

@@ -9,19 +9,19 @@ std::vector<EnvFactoryEntry> mujoco_tasks() {
   return {
       {"Ant",
        {"Ant-v4"},
-       "MuJoCo quadruped, obs 27, act 8, dt 0.05 s (Gymnasium Ant-v4)",
+       "MuJoCo quadruped, run forward; obs 27, act 8, dt 0.05 s, 1000 steps (Gymnasium Ant-v4)",
        [](const EnvOptions& o) -> std::unique_ptr<Env> { return make_ant(o); }},
       {"HalfCheetah",
        {"HalfCheetah-v4"},
-       "MuJoCo planar runner, obs 17, act 6, dt 0.05 s (HalfCheetah-v4)",
+       "MuJoCo planar runner; obs 17, act 6, dt 0.05 s, 1000 steps (Gymnasium HalfCheetah-v4)",
        [](const EnvOptions& o) -> std::unique_ptr<Env> { return make_half_cheetah(o); }},
       {"Hopper",
        {"Hopper-v4"},
-       "MuJoCo one-legged hopper, obs 11, act 3, dt 0.008 s (Hopper-v4)",
+       "MuJoCo one-legged hopper; obs 11, act 3, dt 0.008 s, 1000 steps (Gymnasium Hopper-v4)",
        [](const EnvOptions& o) -> std::unique_ptr<Env> { return make_hopper(o); }},
       {"Walker2d",
        {"Walker2d-v4"},
-       "MuJoCo planar biped, obs 17, act 6, dt 0.008 s (Walker2d-v4)",
+       "MuJoCo planar biped; obs 17, act 6, dt 0.008 s, 1000 steps (Gymnasium Walker2d-v4)",
        [](const EnvOptions& o) -> std::unique_ptr<Env> { return make_walker2d(o); }},
   };
 }
