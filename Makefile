@@ -2,6 +2,8 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# No "Entering/Leaving directory" lines from the makes that `cmake --build` runs (exported through MAKEFLAGS).
+MAKEFLAGS += --no-print-directory
 
 .PHONY: all deps configure build test demo bench clean format
 
@@ -21,8 +23,11 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-demo: build
-	./scripts/demo.sh $(BUILD)
+# The demo needs the CLI only: build just that target, then run.
+demo: configure
+	@echo "== building finerl in $(BUILD) (cmake --build $(BUILD) --target finerl)"
+	@cmake --build $(BUILD) -j$(JOBS) --target finerl
+	@./scripts/demo.sh $(BUILD)
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done

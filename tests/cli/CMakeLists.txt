@@ -8,3 +8,6 @@ set_tests_properties(cli_install_consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
 # What eval, render, report and list print (help defaults, env descriptions, returns) and the outputs they refuse.
 add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_outputs.sh $<TARGET_FILE:finerl>)
 set_tests_properties(cli_outputs PROPERTIES TIMEOUT 300)
+# `make demo` output (stub cmake and finerl: no build, no training).
+add_test(NAME make_demo_quiet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_make_demo.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(make_demo_quiet PROPERTIES TIMEOUT 120)
