@@ -44,6 +44,32 @@ RunParts build_run(Config& cfg) {
   return p;
 }
 
+Config new_run_config(const NewRunFlags& f) {
+  Config cfg;
+  if (!f.config.empty()) cfg = Config::from_yaml_file(f.config);
+  if (!f.algo.empty()) cfg.set("run.algo", f.algo);
+  if (!f.env.empty()) cfg.set("run.env", f.env);
+  if (!f.preset.empty()) cfg.set("run.preset", f.preset);
+  if (!f.time_divisor.empty()) cfg.set("env.time_divisor", f.time_divisor);
+  if (!f.seed.empty()) cfg.set("run.seed", f.seed);
+  for (const auto& s : f.sets) cfg.set_assignment(s);
+  if (!f.steps.empty()) cfg.set("train.steps", f.steps);
+  if (!f.threads.empty()) cfg.set("run.threads", f.threads);
+  return cfg;
+}
+
+CheckedRun check_run(Config& cfg, const std::string& out) {
+  CheckedRun r;
+  r.parts = build_run(cfg);
+  r.opts = TrainerOptions::from(cfg, r.parts.env->spec(), r.parts.agent->schedule());
+  r.out = !out.empty() ? out
+                       : "runs/" + r.parts.algo + "-" + r.parts.env_name + "-d" +
+                             std::to_string(r.parts.time_divisor) + "-s" + std::to_string(r.parts.seed);
+  cfg.get_string("run.out", r.out);  // recorded for the resolved config
+  cfg.check_all_used();              // unknown keys: one clear error, before anything is written
+  return r;
+}
+
 LoadedRun load_run(const std::string& run_dir, const std::string& which) {
   namespace fs = std::filesystem;
   const std::string cfg_path = run_dir + "/config.yaml";

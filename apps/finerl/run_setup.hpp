@@ -3,10 +3,12 @@
 // `eval` and `render`. Everything is validated before anything is written to disk.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "finerl/algo/agent.hpp"
 #include "finerl/core/config.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/train/trainer.hpp"
 
 namespace finerl::cli {
 
@@ -22,6 +24,25 @@ struct RunParts {
 // Reads run.* / env.* keys, applies the preset (under the user's keys), configures threads, builds envs +
 // agent.
 RunParts build_run(Config& cfg);
+
+// The flags of a new `finerl train` run (not --resume), as given on the command line.
+struct NewRunFlags {
+  std::string algo, env, steps, config, preset, time_divisor, seed, threads;
+  std::vector<std::string> sets;  // --set key=value, in order
+};
+// The run's config from its flags, lowest priority first: --config FILE, the flag shorthands, --set.
+Config new_run_config(const NewRunFlags& f);
+
+struct CheckedRun {
+  RunParts parts;
+  TrainerOptions opts;  // seed, out_dir, algo, env, config_yaml and machine still to be filled in
+  std::string out;      // the run folder (default runs/<algo>-<env>-d<d>-s<seed>)
+};
+// Everything `finerl train` checks before it writes anything: build_run (run.*, env.*, the preset, the env
+// and the agent with every key and range it reads), TrainerOptions::from (train.*), run.out, then
+// cfg.check_all_used() (unknown keys). `out` "" = the default folder name. Throws on the first problem.
+// `finerl grid` calls this for every cell before it runs any, so a plan is checked by train's own rules.
+CheckedRun check_run(Config& cfg, const std::string& out);
 
 struct LoadedRun {
   Config config;

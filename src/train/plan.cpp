@@ -27,7 +27,10 @@ struct Variant {
 struct Override {
   std::map<std::string, std::vector<std::string>> when;  // field -> accepted values
   std::vector<std::pair<std::string, std::string>> sets;
+  std::string label;  // "overrides[1] (when: {algo: susacer, env: Ant})", for error messages
 };
+
+const char* const kAxes[] = {"algo", "env", "d", "variant"};
 
 [[noreturn]] void fail(const std::string& source, const std::string& msg) {
   throw ConfigError("plan " + source + ": " + msg);
@@ -103,12 +106,17 @@ int64_t scaled(int64_t base, double factor) {
   return std::max<int64_t>(1, static_cast<int64_t>(std::llround(static_cast<double>(base) * factor)));
 }
 
+// A cell's value of an overrides `when` axis (algo, env, d, variant).
+std::string axis_value(const std::string& field, const PlanCell& c) {
+  return field == "algo"  ? c.algo
+         : field == "env" ? c.env
+         : field == "d"   ? std::to_string(c.time_divisor)
+                          : c.variant;
+}
+
 bool matches(const Override& o, const PlanCell& c) {
   for (const auto& [field, values] : o.when) {
-    const std::string have = field == "algo"  ? c.algo
-                             : field == "env" ? c.env
-                             : field == "d"   ? std::to_string(c.time_divisor)
-                                              : c.variant;
+    const std::string have = axis_value(field, c);
     bool any = false;
     for (const auto& v : values) any = any || v == have;
     if (!any) return false;
@@ -116,11 +124,46 @@ bool matches(const Override& o, const PlanCell& c) {
   return true;
 }
 
+// Every value of every `when` clause must be a value some cell has on that axis, and every clause must match
+// at least one cell: otherwise the clause is a silent no-op (a typo such as `env: Hoper`). All problems are
+// reported together.
+void check_overrides(const std::vector<Override>& overrides, const std::vector<PlanCell>& cells,
+                     const std::string& source) {
+  std::vector<std::string> problems;
+  for (const auto& o : overrides) {
+    bool values_ok = true;
+    for (const auto& [field, values] : o.when) {
+      std::vector<std::string> have;  // this axis's values over all cells, in cell order
+      for (const auto& c : cells) {
+        const std::string v = axis_value(field, c);
+        if (std::find(have.begin(), have.end(), v) == have.end()) have.push_back(v);
+      }
+      for (const auto& v : values) {
+        if (std::find(have.begin(), have.end(), v) != have.end()) continue;
+        values_ok = false;
+        std::string known;
+        for (const auto& h : have) known += (known.empty() ? "" : ", ") + (h.empty() ? "(none)" : h);
+        problems.push_back(o.label + ": " + field + " = " + v + " matches no cell (the cells' " + field +
+                           " values: " + known + ")");
+      }
+    }
+    if (!values_ok) continue;
+    bool any = false;
+    for (const auto& c : cells) any = any || matches(o, c);
+    if (!any) problems.push_back(o.label + " matches no cell (no cell has all of these values at once)");
+  }
+  if (problems.empty()) return;
+  if (problems.size() == 1) fail(source, problems[0]);
+  std::string msg = std::to_string(problems.size()) + " overrides problems:";
+  for (const auto& p : problems) msg += "\n  " + p;
+  fail(source, msg);
+}
+
 }  // namespace
 
 Plan parse_plan(const std::string& yaml_text, const std::string& source, double scale) {
   if (!(scale > 0.0) || !std::isfinite(scale))
-    fail(source, "--scale = " + std::to_string(scale) + " must be > 0");
+    fail(source, "--scale = " + format_number(scale) + " is out of range: must be a finite number > 0");
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -161,7 +204,8 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
   } else {
     for (const auto& s : scalar_list(root["seeds"], source, "seeds")) {
       const auto v = as_number(s);
-      if (!v || *v != std::round(*v) || *v < 0) fail(source, "seeds[] = " + s + " must be an integer >= 0");
+      if (!v || *v != std::round(*v) || *v < 0 || *v > 9e15)  // run.seed's range
+        fail(source, "seeds[] = " + s + " must be an integer in [0, 9e15]");
       seeds.push_back(static_cast<int64_t>(*v));
     }
   }
@@ -223,16 +267,32 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
       fail(source, "overrides must be a list of {when: {...}, set: {...}}");
     for (const auto& o : root["overrides"]) {
       Override ov;
-      if (!o["when"] || !o["when"].IsMap() || !o["set"])
-        fail(source,
-             "each overrides[] entry needs when: {algo|env|d|variant: value(s)} and set: {key: value}");
+      const std::string at = "overrides[" + std::to_string(overrides.size()) + "]";
+      if (!o.IsMap() || !o["when"] || !o["when"].IsMap() || !o["set"])
+        fail(
+            source,
+            at + ": each overrides[] entry needs when: {algo|env|d|variant: value(s)} and set: {key: value}");
+      std::string when_text;
       for (const auto& kv : o["when"]) {
         const std::string f = kv.first.Scalar();
-        if (f != "algo" && f != "env" && f != "d" && f != "variant")
-          fail(source, "overrides[].when." + f + " is not a cell field (allowed: algo, env, d, variant)");
-        ov.when[f] = scalar_list(kv.second, source, "overrides[].when." + f);
+        if (std::find(std::begin(kAxes), std::end(kAxes), f) == std::end(kAxes))
+          fail(source, at + ".when." + f + " is not a cell axis (allowed: algo, env, d, variant)");
+        if (ov.when.count(f)) fail(source, at + ".when." + f + " is given twice");
+        auto values = scalar_list(kv.second, source, at + ".when." + f);
+        if (values.empty()) fail(source, at + ".when." + f + " is an empty list (it would match no cell)");
+        std::string shown;
+        for (auto& v : values) {
+          shown += (shown.empty() ? "" : ", ") + v;
+          if (f == "d")  // 3.0 or 3e0 is divisor 3
+            if (const auto n = as_number(v); n && *n == std::round(*n) && std::fabs(*n) < 1e9)
+              v = std::to_string(static_cast<int64_t>(*n));
+        }
+        when_text +=
+            (when_text.empty() ? "" : ", ") + f + ": " + (values.size() == 1 ? shown : "[" + shown + "]");
+        ov.when[f] = std::move(values);
       }
-      ov.sets = set_map(o["set"], source, "overrides[].set");
+      ov.label = at + " (when: {" + when_text + "})";
+      ov.sets = set_map(o["set"], source, at + ".set");
       overrides.push_back(std::move(ov));
     }
   }
@@ -313,6 +373,7 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
             plan.cells.push_back(std::move(c));
           }
         }
+  check_overrides(overrides, plan.cells, source);
   return plan;
 }
 

@@ -94,6 +94,106 @@ TEST(Cli, GridListsCellsWithCommands) {
   fs::remove_all(out);
 }
 
+// Every cell is checked by `finerl train`'s rules (algo, preset, env, keys, ranges) before any runs; all bad
+// cells are listed at once, and nothing is written.
+TEST(Cli, GridValidatesEveryCellBeforeRunningAny) {
+  const fs::path dir = temp_dir("validate"), out = dir / "runs";
+  const fs::path plan_file = dir / "bad.yaml";
+  std::ofstream(plan_file) << R"(
+name: bad
+algos: [random, nosuch, sac]
+envs: [Pendulum]
+time_divisors: [1, 2, 3]
+seeds: 1
+budget: {steps: 200, eval_every: 100, eval_episodes: 1}
+preset: {sac: sac/nosuch}
+overrides:
+  - when: {algo: random, d: 2}
+    set: {train.eval_episodez: 3}
+  - when: {algo: random, d: 3}
+    set: {random.update_every: 0}
+)";
+  for (const std::string mode : {" --scale 0.5", " --list"}) {
+    const Result r = sh(kExe + " grid --plan " + plan_file.string() + " --out " + out.string() + mode);
+    EXPECT_EQ(r.rc, 2) << mode << "\n" << r.out;
+    EXPECT_NE(r.out.find("8 of 9 cells would be rejected by finerl train; nothing was run"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(r.out.find("cell 0 "), std::string::npos) << r.out;  // the one good cell
+    EXPECT_NE(r.out.find("\n  cell 1 Pendulum-d1-nosuch-s0: unknown algorithm 'nosuch'"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\n  cell 2 Pendulum-d1-sac-s0: unknown preset 'sac/nosuch'"), std::string::npos)
+        << r.out;
+    EXPECT_NE(
+        r.out.find("\n  cell 3 Pendulum-d2-random-s0: unknown config key 'train.eval_episodez' = 3 (did "
+                   "you mean 'train.eval_episodes'?)"),
+        std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\n  cell 6 Pendulum-d3-random-s0: random.update_every = 0 is out of range"),
+              std::string::npos)
+        << r.out;
+    for (const char* name :
+         {"Pendulum-d2-nosuch-s0", "Pendulum-d2-sac-s0", "Pendulum-d3-nosuch-s0", "Pendulum-d3-sac-s0"})
+      EXPECT_NE(r.out.find(name), std::string::npos) << name << "\n" << r.out;
+    EXPECT_EQ(r.out.find("0\tPendulum-d1-random-s0\t"), std::string::npos) << r.out;  // no listing
+    EXPECT_FALSE(fs::exists(out)) << mode;                                            // nothing written
+  }
+  // The good cell alone is listed.
+  const Result one =
+      sh(kExe + " grid --plan " + plan_file.string() + " --out " + out.string() + " --list --cell 0");
+  EXPECT_EQ(one.rc, 0) << one.out;
+  EXPECT_NE(one.out.find("0\tPendulum-d1-random-s0\tfresh\t"), std::string::npos) << one.out;
+  fs::remove_all(dir);
+}
+
+// The shipped plans pass train's checks: the small plans whole, the MuJoCo plans on the cells that cover
+// every algorithm and preset (all of tnnls.yaml takes a minute: each d = 10 cell allocates a 1-2 GB replay
+// buffer).
+TEST(Cli, ShippedPlansPassTrainsChecks) {
+  const std::string dir = source_dir() + "/plans/";
+  const fs::path out = temp_dir("shipped");
+  const std::pair<const char*, const char*> plans[] = {
+      {"smoke.yaml", ""},
+      {"pendulum.yaml", ""},
+      {"baselines_pendulum.yaml", ""},
+      {"tnnls.yaml", " --cell 0 --cell 1 --cell 2 --cell 3 --cell 4"},
+      {"susacer_ablation.yaml", " --cell 0 --cell 8"},
+      {"susacer_comparison.yaml", " --cell 0 --cell 1 --cell 2 --cell 3"},
+      {"acer_family_mujoco.yaml", " --cell 0 --cell 1 --cell 2"},
+      {"sac_mujoco.yaml", " --cell 0"}};
+  for (const auto& [file, cells] : plans) {
+    const Result r =
+        sh(kExe + " grid --plan " + dir + file + " --list --scale 0.1 --out " + out.string() + cells);
+    EXPECT_EQ(r.rc, 0) << file << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(out / ".grid"));
+  fs::remove_all(out);
+}
+
+TEST(Cli, GridScaleMustBeAPositiveFiniteNumber) {
+  for (const char* bad : {"0", "-1", "nan", "inf", "1e-400", "x"}) {
+    const Result r = sh(kExe + " grid --plan " + plan() + " --list --scale " + bad);
+    EXPECT_EQ(r.rc, 2) << bad << "\n" << r.out;
+    EXPECT_NE(r.out.find("must be a finite number > 0"), std::string::npos) << bad << "\n" << r.out;
+    EXPECT_LT(r.out.size(), 200u) << r.out;  // CLI::PositiveNumber printed its range with 300-digit numbers
+  }
+  EXPECT_EQ(sh(kExe + " grid --plan " + plan() + " --list --scale 1e-3").rc, 0);
+}
+
+TEST(Cli, GridHelpShowsDefaults) {
+  const Result r = sh(kExe + " grid --help");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  auto line = [&](const std::string& opt) {  // the option's help entry (it may wrap onto a second line)
+    const size_t at = r.out.find("  " + opt + " ");
+    return at == std::string::npos ? std::string() : r.out.substr(at, r.out.find("\n  -", at) - at);
+  };
+  EXPECT_NE(line("-j,--jobs").find("[default: 1]"), std::string::npos) << r.out;
+  EXPECT_NE(line("--scale").find("[default: 1]"), std::string::npos) << r.out;
+  EXPECT_NE(line("--threads").find("[default: cores / jobs"), std::string::npos) << r.out;
+  EXPECT_NE(line("--out").find("[default: runs/<plan name>[-scale<F>]]"), std::string::npos) << r.out;
+  EXPECT_NE(line("--cell").find("[default: all cells]"), std::string::npos) << r.out;
+}
+
 TEST(Cli, GridRunsSkipsAndReports) {
   const fs::path out = temp_dir("run");
   const Result r = sh(kExe + " grid --plan " + plan() + " --jobs 2 --out " + out.string());

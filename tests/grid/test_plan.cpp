@@ -2,6 +2,7 @@
 // plans.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -179,6 +180,84 @@ TEST(Plan, BadPlansNameTheField) {
             std::string::npos);
   EXPECT_THROW(load_plan("/nonexistent/plan.yaml"), UsageError);
   EXPECT_THROW(parse_plan(kPlan, "t.yaml", 0.0), ConfigError);
+}
+
+TEST(Plan, ScaleOutsideItsRangeNamesTheRange) {
+  for (double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    try {
+      parse_plan(kPlan, "t.yaml", bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("must be a finite number > 0"), std::string::npos) << m;
+      EXPECT_LT(m.size(), 120u) << m;  // no 300-digit rendering of a double's range
+    }
+  }
+}
+
+// An overrides clause whose `when` names a value no cell has (a typo), or that no cell satisfies as a whole,
+// would be a silent no-op: it is an error naming the clause. All bad clauses are reported at once.
+TEST(Plan, OverrideClausesMustMatchCells) {
+  auto msg = [](const std::string& overrides) {
+    try {
+      parse_plan(std::string(kPlan).substr(0, std::string(kPlan).find("overrides:")) + overrides, "o.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // The base plan: algos acer, susacer; envs Hopper, Ant; d 1, 3; no variants.
+  EXPECT_EQ(msg("overrides: [{when: {algo: susacer, env: [Ant, Hopper], d: 3.0}, set: {a.b: 1}}]"),
+            "no error");
+  std::string m =
+      msg("overrides: [{when: {algo: susacer, env: Ant}, set: {a.b: 1}},\n"
+          "            {when: {algo: susacer, env: Hoper}, set: {a.b: 1}}]");
+  EXPECT_NE(
+      m.find("plan o.yaml: overrides[1] (when: {algo: susacer, env: Hoper}): env = Hoper matches no cell "
+             "(the cells' env values: Hopper, Ant)"),
+      std::string::npos)
+      << m;
+  EXPECT_EQ(m.find("overrides[0]"), std::string::npos) << m;
+  m = msg("overrides: [{when: {d: [1, 2]}, set: {a.b: 1}}]");
+  EXPECT_NE(m.find("overrides[0] (when: {d: [1, 2]}): d = 2 matches no cell (the cells' d values: 1, 3)"),
+            std::string::npos)
+      << m;
+  m = msg("overrides: [{when: {variant: fast}, set: {a.b: 1}}]");
+  EXPECT_NE(m.find("variant = fast matches no cell"), std::string::npos) << m;
+  m = msg("overrides: [{when: {algo: sac}, set: {a.b: 1}}]");
+  EXPECT_NE(m.find("algo = sac matches no cell (the cells' algo values: acer, susacer)"), std::string::npos)
+      << m;
+  m = msg("overrides: [{when: {sigma: 1}, set: {a.b: 1}}]");
+  EXPECT_NE(m.find("overrides[0].when.sigma is not a cell axis (allowed: algo, env, d, variant)"),
+            std::string::npos)
+      << m;
+  m = msg("overrides: [{when: {env: []}, set: {a.b: 1}}]");
+  EXPECT_NE(m.find("overrides[0].when.env is an empty list"), std::string::npos) << m;
+  // Two bad clauses: both listed.
+  m = msg("overrides: [{when: {algo: acr}, set: {a.b: 1}}, {when: {env: ant}, set: {a.b: 1}}]");
+  EXPECT_NE(m.find("2 overrides problems"), std::string::npos) << m;
+  EXPECT_NE(m.find("overrides[0] (when: {algo: acr}): algo = acr"), std::string::npos) << m;
+  EXPECT_NE(m.find("overrides[1] (when: {env: ant}): env = ant"), std::string::npos) << m;
+  // Every value exists, but no cell has them together: variants apply to susacer only.
+  const char* kVariants = R"(
+algos: [susacer, sac]
+envs: [Ant]
+seeds: 1
+budget: {steps: 1000, eval_every: 100}
+variants: [{name: fast, set: {susacer.e0: 2}}]
+variant_algos: [susacer]
+overrides:
+  - when: {algo: sac, variant: fast}
+    set: {sac.tau: 0.1}
+)";
+  try {
+    parse_plan(kVariants, "v.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("overrides[0] (when: {algo: sac, variant: fast}) matches no cell"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Plan, ShippedPlansHaveThePapersBudgets) {

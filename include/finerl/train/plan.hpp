@@ -30,6 +30,8 @@
 //   variant_algos: [susacer]               # optional: variants apply only to these algos (others run once)
 //   scale_keys: [susacer.t_e]               # --set keys that --scale multiplies too (budgets always scale)
 //
+// An overrides clause must apply: a `when` value no cell has on its axis, or a clause no cell satisfies, is an
+// error naming the clause (overrides[i]).
 // Cells are ordered seed-major (all tasks of seed 0 first), so a partly run grid already covers every task.
 // `scale` (finerl grid --scale) multiplies steps, eval_every, learning_starts and every `scale_keys` value
 // (integers rounded, at least 1).
@@ -60,7 +62,9 @@ struct Plan {
   std::vector<PlanCell> cells;
 };
 
-// Throws ConfigError naming the plan file, the field and the problem.
+// Throws ConfigError naming the plan file, the field and the problem (every bad overrides clause at once). Only
+// the plan itself is checked here: the CLI checks each cell's config by `finerl train`'s rules
+// (apps/finerl/run_setup.hpp, check_run).
 Plan parse_plan(const std::string& yaml_text, const std::string& source, double scale = 1.0);
 Plan load_plan(const std::string& path, double scale = 1.0);
 
