@@ -56,7 +56,7 @@ void scale_preset_learning_starts(Plan& plan) {
     if (c.preset.empty()) continue;
     const std::string key = c.algo + ".learning_starts";
     bool set_by_plan = false;
-    for (const auto& [k, v] : c.sets) set_by_plan = set_by_plan || k == key || k == "train.learning_starts";
+    for (const auto& [k, v] : c.sets) set_by_plan = set_by_plan || k == key;
     if (set_by_plan) continue;
     Config preset;
     try {

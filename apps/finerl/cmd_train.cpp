@@ -7,6 +7,7 @@
 #include "finerl/core/error.hpp"
 #include "finerl/nn/cpu_kernels.hpp"
 #include "finerl/nn/threads.hpp"
+#include "finerl/train/run_folder.hpp"
 #include "finerl/train/trainer.hpp"
 #include "run_setup.hpp"
 
@@ -20,27 +21,17 @@ struct TrainArgs {
   bool force = false;
 };
 
-bool dir_has_run(const fs::path& dir) {
-  return fs::exists(dir / "config.yaml") || fs::exists(dir / "metrics.csv") ||
-         fs::exists(dir / "checkpoints");
-}
-
 // Creates the run folder; fails clearly (and before anything else is written) if it cannot.
 void prepare_out_dir(const fs::path& dir, bool force) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir))
       throw UsageError("--out '" + dir.string() + "' exists and is not a directory");
-    if (dir_has_run(dir)) {
+    if (holds_run(dir.string())) {
       if (!force)
         throw UsageError("output directory '" + dir.string() + "' already holds a run; use --resume " +
-                         dir.string() +
-                         " to continue it or --force to "
-                         "replace it");
-      for (const char* f :
-           {"config.yaml", "metrics.csv", "metrics.jsonl", "log.txt", "status.json", "policy.pt"})
-        fs::remove(dir / f, ec);
-      fs::remove_all(dir / "checkpoints", ec);
+                         dir.string() + " to continue it or --force to replace it");
+      clear_run(dir.string());
     } else if (!fs::is_empty(dir) && !force) {
       throw UsageError("output directory '" + dir.string() + "' is not empty; use --force to write into it");
     }
@@ -63,6 +54,7 @@ int run_train(const TrainArgs& a) {
   const bool resume = !a.resume.empty();
   if (resume) {
     out = a.resume;
+    if (!fs::exists(out)) throw UsageError("--resume '" + a.resume + "': no such folder");
     if (!fs::exists(out / "config.yaml"))
       throw UsageError("--resume '" + a.resume + "' is not a finerl run folder (no config.yaml)");
     for (const auto* flag : {&a.algo, &a.env, &a.config, &a.preset, &a.time_divisor, &a.seed, &a.out})
@@ -72,29 +64,17 @@ int run_train(const TrainArgs& a) {
     if (!a.sets.empty())
       throw UsageError("--resume does not take --set (the run's config.yaml is authoritative)");
     cfg = Config::from_yaml_file((out / "config.yaml").string());
+    if (!a.steps.empty()) cfg.set("train.steps", a.steps);
+    if (!a.threads.empty()) cfg.set("run.threads", a.threads);
   } else {
-    if (!a.config.empty()) cfg = Config::from_yaml_file(a.config);
-    if (!a.algo.empty()) cfg.set("run.algo", a.algo);
-    if (!a.env.empty()) cfg.set("run.env", a.env);
-    if (!a.preset.empty()) cfg.set("run.preset", a.preset);
-    if (!a.time_divisor.empty()) cfg.set("env.time_divisor", a.time_divisor);
-    if (!a.seed.empty()) cfg.set("run.seed", a.seed);
-    for (const auto& s : a.sets) cfg.set_assignment(s);
+    cfg = new_run_config(
+        {a.algo, a.env, a.steps, a.config, a.preset, a.time_divisor, a.seed, a.threads, a.sets});
   }
-  if (!a.steps.empty()) cfg.set("train.steps", a.steps);
-  if (!a.threads.empty()) cfg.set("run.threads", a.threads);
-
-  RunParts parts = build_run(cfg);
-  TrainerOptions opts = TrainerOptions::from(cfg, parts.env->spec(), parts.agent->schedule());
-  if (!resume) {
-    const std::string default_out = "runs/" + parts.algo + "-" + parts.env_name + "-d" +
-                                    std::to_string(parts.time_divisor) + "-s" + std::to_string(parts.seed);
-    out = a.out.empty() ? fs::path(default_out) : fs::path(a.out);
-    cfg.get_string("run.out", out.string());  // recorded for the resolved config
-  } else {
-    cfg.get_string("run.out", out.string());
-  }
-  cfg.check_all_used();  // unknown keys: one clear error, before anything is written
+  // The same checks `finerl grid` runs on every cell of a plan before it starts any.
+  CheckedRun checked = check_run(cfg, resume ? a.resume : a.out);
+  RunParts& parts = checked.parts;
+  TrainerOptions& opts = checked.opts;
+  out = checked.out;
 
   if (!resume) prepare_out_dir(out, a.force);
   fs::create_directories(out / "checkpoints");
@@ -129,19 +109,23 @@ int run_train(const TrainArgs& a) {
 const CommandRegistrar reg{
     {"train", "Train an agent (new run, or --resume RUN_DIR)", 10, [](CLI::App& sub) {
        auto a = std::make_shared<TrainArgs>();
-       sub.add_option("--algo", a->algo, "Algorithm (finerl list algos)");
-       sub.add_option("--env", a->env, "Task (finerl list envs)");
-       sub.add_option("--steps", a->steps, "Env-step budget, e.g. 3e6 (train.steps)");
-       sub.add_option("--seed", a->seed, "Run seed (run.seed)");
-       sub.add_option("--out", a->out, "Run folder (default runs/<algo>-<env>-d<d>-s<seed>)");
-       sub.add_option("--config", a->config, "YAML config file");
+       // The values behind these flags are config keys whose defaults the components know; the help says them.
+       sub.add_option("--algo", a->algo,
+                      "Algorithm (finerl list algos); required unless --config sets run.algo");
+       sub.add_option("--env", a->env, "Task (finerl list envs) [default: Pendulum]");
+       sub.add_option("--steps", a->steps, "Env-step budget, e.g. 3e6 (train.steps) [default: 100000]");
+       sub.add_option("--seed", a->seed, "Run seed (run.seed) [default: 0]");
+       sub.add_option("--out", a->out, "Run folder [default: runs/<algo>-<env>-d<d>-s<seed>]");
+       sub.add_option("--config", a->config,
+                      "YAML config file (a map of sections, e.g. train: {steps: 1e5})");
        sub.add_option("--set", a->sets, "Override a config key: --set acerac.alpha=0.8 (repeatable)");
-       sub.add_option("--preset", a->preset, "Named preset (finerl list presets)");
+       sub.add_option("--preset", a->preset, "Named preset (finerl list presets) [default: none]");
        sub.add_option("--time-divisor,-d", a->time_divisor,
-                      "Fine time discretization factor d (env.time_divisor)");
-       sub.add_option("--threads", a->threads, "BLAS threads; torch intra-op threads stay 1 (0 = all cores)");
+                      "Fine time discretization factor d (env.time_divisor) [default: 1]");
+       sub.add_option("--threads", a->threads,
+                      "BLAS threads; torch intra-op threads stay 1 (run.threads) [default: 0 = all cores]");
        sub.add_option("--resume", a->resume, "Continue the run in this folder from its latest checkpoint");
-       sub.add_flag("--force", a->force, "Replace an existing run in --out");
+       sub.add_flag("--force", a->force, "Replace an existing run in --out (removes its files first)");
        return std::function<int()>([a] { return run_train(*a); });
      }}};
 

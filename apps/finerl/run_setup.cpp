@@ -6,6 +6,7 @@
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/nn/threads.hpp"
+#include "finerl/train/run_identity.hpp"
 
 namespace finerl::cli {
 
@@ -20,7 +21,9 @@ RunParts build_run(Config& cfg) {
     const Config preset = preset_config(p.preset, p.env_name, p.time_divisor);  // UsageError if unknown
     cfg.merge_defaults(preset);
   }
-  p.algo = cfg.get_string("run.algo", "random");
+  if (!cfg.has("run.algo"))
+    throw UsageError("no algorithm: pass --algo (finerl list algos) or set run.algo in the --config file");
+  p.algo = cfg.get_string("run.algo", "");
   if (std::find(algos.begin(), algos.end(), p.algo) == algos.end()) {
     std::string known;
     for (const auto& a : algos) known += (known.empty() ? "" : ", ") + a;
@@ -84,9 +87,9 @@ LoadedRun load_run(const std::string& run_dir, const std::string& which) {
   if (!fs::exists(ck) && which == "best") ck = run_dir + "/checkpoints/latest.ckpt";
   if (!fs::exists(ck)) throw CheckpointError("run '" + run_dir + "' has no checkpoint (" + ck + ")");
   const Archive ar = Archive::read_file(ck);
-  if (ar.get_string("meta/algo") != parts.algo)
-    throw CheckpointError("checkpoint '" + ck + "' is of algorithm '" + ar.get_string("meta/algo") +
-                          "', the run's config says '" + parts.algo + "'");
+  // The identity the trainer recorded: this run folder's algorithm, env, spec and config (a checkpoint copied
+  // from another run is refused, naming the first difference).
+  check_identity(ar, run_identity(parts.algo, parts.env_name, parts.env->spec(), r.config.to_yaml()), ck);
   parts.agent->load_policy(ar);
   r.algo = parts.algo;
   r.env_name = parts.env_name;

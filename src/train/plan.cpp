@@ -361,7 +361,8 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
             c.eval_episodes = eval_episodes;
             const int64_t base_ls = ls_by_algo.count(algo) ? ls_by_algo.at(algo) : ls_all;
             if (base_ls >= 0)
-              c.sets.emplace_back("train.learning_starts", std::to_string(scaled(base_ls * d, scale)));
+              c.sets.emplace_back(algo + ".learning_starts",
+                                  std::to_string(scaled(base_ls, scale)));  // x d by the agent
             for (const auto& [k, v] : common) c.sets.emplace_back(k, scale_value(k, v));
             for (const auto& [k, v] : var.sets) c.sets.emplace_back(k, scale_value(k, v));
             for (const auto& o : overrides)

@@ -387,7 +387,8 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
         "(highest return, AULC and success rate; lowest action change and high-frequency share). Final "
         "return = the evaluation return at the last point of the common step grid; AULC = average of the "
         "trapezoids "
-        "(v_k + v_{k+1}) / 2 over the grid, i.e. the mean return over training (acer_family.md §7). "
+        "(v_k + v_{k+1}) / 2 over the grid, i.e. the mean return over training (as the authors' "
+        "tools/visualise.py). "
         "Smoothness columns: mean ‖a_t − a_{t−1}‖² and share of action spectral energy above the cutoff "
         "frequency, at the final evaluation. Format: docs/report.md.\n\n";
   if (!files.plot_error.empty()) md += "> Figures missing: " + files.plot_error + "\n\n";

@@ -47,7 +47,9 @@ expect 2 "already holds a run; use --resume" -- "$FINERL" train --algo random --
 [ "$before" = "$(md5sum "$T/run/metrics.csv" "$T/run/config.yaml" "$T/run/checkpoints/latest.ckpt")" ] || {
   echo "FAIL: existing run was modified"; fail=1; }
 expect 2 "only --steps and --threads" -- "$FINERL" train --resume "$T/run" --algo sac
-expect 2 "not a finerl run folder" -- "$FINERL" train --resume "$T/nowhere"
+expect 2 "--resume '$T/nowhere': no such folder" -- "$FINERL" train --resume "$T/nowhere"
+mkdir -p "$T/notarun"
+expect 2 "not a finerl run folder" -- "$FINERL" train --resume "$T/notarun"
 
 # Resume after kill -9 between checkpoints (the test hook exits abruptly at step 2500) equals the reference run.
 mkdir -p "$T/killed"
@@ -76,12 +78,12 @@ expect 1 "truncated" -- "$FINERL" train --resume "$T/trunc"
 "$FINERL" train --algo acerac --env Pendulum --steps 10 --out "$T/other" $Q --set train.eval_episodes=1 >/dev/null 2>&1
 cp "$T/run/checkpoints/latest.ckpt" "$T/other/checkpoints/latest.ckpt"
 sed -i 's/steps: 10/steps: 20/' "$T/other/config.yaml"
-expect 1 "is of algorithm 'random', this run is 'acerac'" -- "$FINERL" train --resume "$T/other"
+expect 1 "algorithm is 'random' in the checkpoint, 'acerac' in this run" -- "$FINERL" train --resume "$T/other"
 
 # Determinism with a learning agent: same seed + --threads 1 -> identical metrics (wall-clock columns excluded).
 for r in d1 d2; do
   "$FINERL" train --algo acerac --env Pendulum --steps 400 --seed 5 --threads 1 --out "$T/$r" $Q \
-    --set train.eval_every=200 --set train.eval_episodes=1 --set train.learning_starts=100 \
+    --set train.eval_every=200 --set train.eval_episodes=1 --set acerac.learning_starts=100 \
     --set acerac.actor_hidden=[32,32] --set acerac.critic_hidden=[32,32] --set acerac.batch_size=32 || fail=1
 done
 if [ "$(strip "$T/d1/metrics.csv")" = "$(strip "$T/d2/metrics.csv")" ] && grep -q critic_loss "$T/d1/metrics.csv"; then
@@ -96,4 +98,34 @@ if grep -q "session start at env step 0: CPU kernels default: OpenBLAS .*, ATEN_
   echo "ok: kernels and threads logged at session start, nothing switched"
 else echo "FAIL: no session-start line in log.txt"; cat "$T/d1/log.txt"; fail=1; fi
 FINERL_CPU_KERNELS=fastest expect 2 "FINERL_CPU_KERNELS = 'fastest' is not allowed: must be default or avx512" -- "$FINERL" list envs
+
+# A config path that is not a regular YAML file, and a run without an algorithm, are errors, not default runs.
+expect 2 "is a directory, not a YAML file" -- "$FINERL" train --algo random --config "$T" --out "$T/c1" $Q
+expect 2 "'/dev/null' is not a regular file" -- "$FINERL" train --algo random --config /dev/null --out "$T/c1" $Q
+expect 2 "no algorithm: pass --algo" -- "$FINERL" train --env Pendulum --steps 10 --out "$T/c1" $Q
+[ -e "$T/c1" ] && { echo "FAIL: a refused run created $T/c1"; fail=1; }
+"$FINERL" train --help | grep -q "\[default: 100000\]" && echo "ok: train --help shows defaults" ||
+  { echo "FAIL: train --help shows no defaults"; fail=1; }
+
+# --force removes every file of the old run (eval.json included) and nothing else.
+cp -r "$T/run" "$T/forced"; echo '{}' > "$T/forced/eval.json"; echo mine > "$T/forced/notes.txt"
+"$FINERL" train --algo random --env Pendulum --steps 200 --out "$T/forced" --force $Q --set train.eval_every=100 ||
+  { echo "FAIL: --force run"; fail=1; }
+if [ ! -e "$T/forced/eval.json" ] && [ -e "$T/forced/notes.txt" ] && [ "$(tail -n 1 "$T/forced/metrics.csv" | cut -d, -f1)" = 200 ]; then
+  echo "ok: --force removed the old run's files"
+else echo "FAIL: --force left old files or removed the user's"; ls "$T/forced"; fail=1; fi
+
+# A checkpoint of another time divisor is refused, naming the field.
+"$FINERL" train --algo random --env Pendulum --steps 400 --time-divisor 2 --out "$T/div2" $Q --set train.eval_every=200 ||
+  { echo "FAIL: d=2 run"; fail=1; }
+cp "$T/div2/checkpoints/latest.ckpt" "$T/forced/checkpoints/latest.ckpt"
+sed -i 's/steps: 200/steps: 400/' "$T/forced/config.yaml"
+expect 1 "time divisor is '2' in the checkpoint, '1' in this run" -- "$FINERL" train --resume "$T/forced"
+expect 1 "time divisor is '2' in the checkpoint, '1' in this run" -- "$FINERL" eval --run "$T/forced" --checkpoint latest
+# A diverging run stops at once: exit 1, the step and the losses in the message, status.json says failed.
+expect 1 "training diverged at env step" -- "$FINERL" train --algo sac --env Pendulum --steps 3000 --threads 1 \
+  --set sac.actor_lr=1e6 --out "$T/nan" $Q
+if grep -q '"state": "failed"' "$T/nan/status.json" && grep -q '"error": "training diverged' "$T/nan/status.json" &&
+   tail -n 1 "$T/nan/log.txt" | grep -q "^error at env step"; then echo "ok: a diverged run is marked failed"
+else echo "FAIL: diverged run not marked failed"; cat "$T/nan/status.json"; fail=1; fi
 exit $fail

@@ -60,7 +60,8 @@ TEST(Plan, ExpandsCartesianProductSeedMajor) {
   EXPECT_EQ(c.eval_episodes, 5);
   EXPECT_EQ(c.preset, "acer/tnnls");
   auto s = sets_of(c);
-  EXPECT_EQ(s["train.learning_starts"], "30000");  // env steps of the run: base x d
+  EXPECT_EQ(s["acer.learning_starts"], "10000");  // a base value: the agent multiplies by d
+  EXPECT_FALSE(s.count("train.learning_starts"));
   EXPECT_EQ(s["acer.b"], "3");
   EXPECT_EQ(s["train.checkpoint_every"], "100000");
   EXPECT_FALSE(s.count("susacer.e0"));
@@ -110,7 +111,7 @@ scale_keys: [susacer.t_e]
   EXPECT_EQ(c.steps, 300'000);
   EXPECT_EQ(c.eval_every, 3'000);
   auto s = sets_of(c);
-  EXPECT_EQ(s["train.learning_starts"], "1000");
+  EXPECT_EQ(s["susacer.learning_starts"], "1000");
   EXPECT_EQ(s["susacer.t_e"], "10000");
   EXPECT_EQ(s["susacer.e0"], "2");  // not a scale key
   EXPECT_EQ(p.cells[4].name, "Hopper-d10-susacer-e0_2-t_e_3e4-s0");
@@ -121,12 +122,13 @@ scale_keys: [susacer.t_e]
       parse_plan("{algos: [a], envs: [E], seeds: 1, budget: {steps: 10, eval_every: 5}}", "x", 1e-6);
   EXPECT_EQ(tiny.cells[0].steps, 1);
   EXPECT_EQ(tiny.cells[0].eval_every, 1);
-  // Per-algo learning start: named algos get value x d x scale, others keep their default (no --set).
+  // Per-algo learning start: named algos get value x scale (base steps; x d by the agent), others keep their
+  // default (no --set).
   const Plan ls = parse_plan(
       "{algos: [acer, ppo], envs: [E], time_divisors: [3], seeds: 1, budget: {steps: 1e6, eval_every: 1e4, "
       "learning_starts: {acer: 1e3}}}",
       "ls", 0.5);
-  EXPECT_EQ(sets_of(ls.cells[0])["train.learning_starts"], "1500");
+  EXPECT_EQ(sets_of(ls.cells[0])["acer.learning_starts"], "500");
   EXPECT_TRUE(ls.cells[1].sets.empty());
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Experiment reports (finerl report): read run folders, group them, resample their evaluation curves to a
 // common step grid, and write curves (PNG via Debian's python3-matplotlib), Markdown/CSV tables and
-// report.md. docs/report.md describes the output; the definitions follow acer_family.md §7 (the authors'
-// tools/visualise.py):
+// report.md. docs/report.md describes the output; the definitions follow the authors'
+// tools/visualise.py (lychanl/acer-release):
 //
 //  * Groups: runs with equal (run.algo, run.env, env.time_divisor) and equal resolved config apart from seeds
 //    and bookkeeping keys (threads, output folder ...). Of the keys whose values differ inside an (algo, env,
