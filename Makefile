@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # No "Entering/Leaving directory" lines from the makes that `cmake --build` runs (exported through MAKEFLAGS).
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps configure build test demo bench clean format
+.PHONY: all deps configure build test demo bench clean format check-format
 
 all: build
 
@@ -34,6 +34,13 @@ bench: build
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+# Fails (and names the files) if any tracked C++ file differs from what clang-format (.clang-format) makes of it.
+check-format: deps
+	@bad=$$(for f in $$(git ls-files '*.cpp' '*.hpp'); do \
+	  clang-format --dry-run -Werror "$$f" >/dev/null 2>&1 || echo "$$f"; done); \
+	if [ -n "$$bad" ]; then echo "not clang-formatted (run make format):"; echo "$$bad"; exit 1; fi; \
+	echo "check-format: $$(git ls-files '*.cpp' '*.hpp' | wc -l) files clang-formatted"
 
 clean:
 	rm -rf $(BUILD)

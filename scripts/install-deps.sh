@@ -2,7 +2,7 @@
 # Installs every Debian package finerl needs (apt only; idempotent). Run as root or with sudo available.
 set -euo pipefail
 PKGS=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config clang-format
   libtorch-dev libopenblas0-pthread          # OpenBLAS: without it LibTorch falls back to reference BLAS (20x slower)
   libmujoco-dev libqhull-dev libgl-dev       # qhull + GL: Debian's mujocoConfig.cmake needs them
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev
