@@ -46,17 +46,18 @@ ReplayBuffer::ReplayBuffer(const ReplaySpec& spec) : spec_(spec) {
   const int64_t cap = spec.capacity;
   const int64_t fcap =
       spec.final_obs_capacity > 0 ? spec.final_obs_capacity : std::max<int64_t>(1024, spec.capacity / 16);
-  st_.obs.assign(urow(cap, spec.obs_dim), 0.f);
-  st_.action.assign(urow(cap, spec.act_dim), 0.f);
-  st_.reward.assign(static_cast<size_t>(cap), 0.f);
-  st_.behaviour.assign(urow(cap, spec.behaviour_dim), 0.f);
-  st_.terminated.assign(static_cast<size_t>(cap), 0);
-  st_.episode_end.assign(static_cast<size_t>(cap), 0);
-  st_.flagged.assign(static_cast<size_t>(cap), 0);
+  // resize, not assign: the zeros come from calloc, and pages stay unmapped until a step is written.
+  st_.obs.resize(urow(cap, spec.obs_dim));
+  st_.action.resize(urow(cap, spec.act_dim));
+  st_.reward.resize(static_cast<size_t>(cap));
+  st_.behaviour.resize(urow(cap, spec.behaviour_dim));
+  st_.terminated.resize(static_cast<size_t>(cap));
+  st_.episode_end.resize(static_cast<size_t>(cap));
+  st_.flagged.resize(static_cast<size_t>(cap));
   st_.final_slot.assign(static_cast<size_t>(cap), -1);
   st_.final_obs.assign(urow(fcap, spec.obs_dim), 0.f);
   st_.final_owner.assign(static_cast<size_t>(fcap), -1);
-  st_.flag_fifo.assign(static_cast<size_t>(cap), 0);
+  st_.flag_fifo.resize(static_cast<size_t>(cap));
 }
 
 int64_t ReplayBuffer::size() const {

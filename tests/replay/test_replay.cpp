@@ -3,7 +3,11 @@
 // trips and the no-allocation guarantee of repeated sampling.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 #include <vector>
@@ -461,6 +465,38 @@ TEST(Replay, MemoryAccounting) {
   EXPECT_EQ(b.bytes_per_step(), 4u * (17 + 6 + 1 + 6) + 3 + 8);
   // Step arrays plus the auto final-obs ring of max(1024, 1000 / 16) slots (17 floats + an int64 owner each).
   EXPECT_EQ(b.memory_bytes(), 1000 * b.bytes_per_step() + 1024 * (17 * 4 + 8));
+}
+
+// Resident set size of this process in bytes (Linux /proc/self/statm, second field, in pages).
+size_t resident_bytes() {
+  std::ifstream f("/proc/self/statm");
+  size_t total = 0, resident = 0;
+  f >> total >> resident;
+  return resident * static_cast<size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// A large buffer costs address space, not memory, until steps are written: its arrays are calloc'ed and never
+// swept at construction (the largest preset, 10^7 steps at d = 10, would otherwise zero-fill ~1 GB per agent
+// built, e.g. when finerl grid validates a plan). Untouched slots still read as zeros.
+TEST(Replay, ConstructionTouchesNoStepMemory) {
+  const size_t before = resident_bytes();
+  ReplayBuffer big(ReplaySpec{5'000'000, 17, 6, 6});  // ~600 MB of step arrays
+  const size_t after = resident_bytes();
+  EXPECT_GT(big.memory_bytes(), size_t{500} << 20);
+  EXPECT_LT(after - std::min(after, before), size_t{64} << 20) << "construction touched the step arrays";
+  std::vector<float> obs(17, 1.f), act(6, 0.5f), beh(6, 0.25f), fin(17, 2.f);
+  big.push(StepRecord{.obs = obs,
+                      .action = act,
+                      .reward = 1.f,
+                      .terminated = true,
+                      .episode_end = true,
+                      .final_obs = fin,
+                      .behaviour = beh});
+  Rng rng(1);
+  TransitionBatch b;
+  big.sample_transitions(4, rng, b);
+  for (float x : b.next_obs) EXPECT_EQ(x, 2.f);
+  EXPECT_LT(resident_bytes() - std::min(resident_bytes(), before), size_t{64} << 20);
 }
 
 }  // namespace

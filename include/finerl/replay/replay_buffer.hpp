@@ -16,6 +16,7 @@
 
 #include "finerl/core/archive.hpp"
 #include "finerl/core/rng.hpp"
+#include "finerl/replay/zeroed_vector.hpp"
 
 namespace finerl {
 
@@ -94,13 +95,14 @@ class ReplayBuffer {
   struct State {
     int64_t total = 0;  // number of steps ever pushed (= the next logical index)
     int64_t size = 0;
-    std::vector<float> obs, action, reward, behaviour;      // [cap, obs] [cap, act] [cap] [cap, beh]
-    std::vector<uint8_t> terminated, episode_end, flagged;  // [cap] each
+    // The per-step arrays are calloc'ed (zeroed_vector.hpp): untouched pages cost no memory until written.
+    ZeroedVector<float> obs, action, reward, behaviour;      // [cap, obs] [cap, act] [cap] [cap, beh]
+    ZeroedVector<uint8_t> terminated, episode_end, flagged;  // [cap] each
     std::vector<int32_t> final_slot;   // [cap] final-obs slot of an episode-end step, -1 otherwise
     std::vector<float> final_obs;      // [final_cap, obs] true s_{t+1} of episode-end steps
     std::vector<int64_t> final_owner;  // [final_cap] logical index of the owning step, -1 = never used
     int64_t final_cursor = 0;          // slots are handed out in FIFO order; this one is the oldest
-    std::vector<int32_t> flag_fifo;    // [cap] ring slots of the stored flagged steps, oldest first
+    ZeroedVector<int32_t> flag_fifo;   // [cap] ring slots of the stored flagged steps, oldest first
     int64_t flag_head = 0, flag_count = 0;
   };
 
