@@ -10,21 +10,19 @@
 #include <cmath>
 
 #include "finerl/core/error.hpp"
+#include "finerl/core/time_scaling.hpp"
 
 namespace finerl::acer {
 
-AcerConfig AcerConfig::read(const Config& c) {
-  AcerConfig r;
-  CommonConfig def;  // TNNLS ACER at d = 1 (Tables II, VI; beta from the authors' runs; docs/presets.md)
-  def.std = 0.3;
-  def.actor_lr = 1e-5;
-  def.critic_lr = 1e-5;
-  def.b = 2.0;
-  def.beta = 0.001;
-  def.learning_starts = 1000;
-  r.common = CommonConfig::read(c, "acer", def);
-  r.lambda = c.get_double("acer.lambda", r.lambda, Range::half_open(0.0, 1.0));
-  r.max_len = c.get_int("acer.max_len", r.max_len, Range::non_negative());
+AcerConfig AcerConfig::from(const Config& c, const EnvSpec& spec) {
+  // TNNLS ACER at d = 1 (Tables II, VI; beta from the authors' runs; docs/presets.md).
+  const CommonConfig defaults{
+      .std = 0.3, .actor_lr = 1e-5, .critic_lr = 1e-5, .b = 2.0, .beta = 0.001, .learning_starts = 1000};
+  const TimeScaling ts{spec.time_divisor};
+  const AcerConfig d;
+  AcerConfig r{.common = CommonConfig::from(c, "acer", defaults, spec)};
+  r.lambda = ts.lambda(c.get_double("acer.lambda", d.lambda, Range::half_open(0.0, 1.0)));
+  r.max_len = c.get_int("acer.max_len", d.max_len, Range::non_negative());
   return r;
 }
 
@@ -70,34 +68,35 @@ Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& crit
 }
 
 AcerAgent::AcerAgent(const AgentContext& ctx, const AcerConfig& cfg)
-    : AcerAgentBase(ctx, "acer", cfg.common, 0, 1), lambda_(ts_.lambda(cfg.lambda)) {
+    : core_(ctx, "acer", cfg.common, 0, 1), lambda_(cfg.lambda) {
   // Cap of the geometric length: P(L > cap) = lambda^(cap - 2) ~ e^-10 for the auto value.
   max_len_ = cfg.max_len > 0 ? static_cast<int>(cfg.max_len)
                              : 1 + static_cast<int>(std::ceil(10.0 / (1.0 - lambda_)));
-  lengths_.resize(static_cast<size_t>(cfg_.batch_size));
+  lengths_.resize(static_cast<size_t>(cfg.common.batch_size));
 }
 
 void AcerAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  act_white(obs, explore, action);  // a ~ N(A(s), sigma^2 I)
+  core_.act_white(obs, explore, action);  // a ~ N(A(s), sigma^2 I)
 }
 
 UpdateStats AcerAgent::update() {
   UpdateStats s;
-  if (!replay_->can_sample()) return s;
+  auto& c = core_;
+  if (!c.replay->can_sample()) return s;
   int longest = 1;
   for (auto& l : lengths_) {  // 1 + Geometric(1 - lambda): support {2, 3, ...}, capped
-    l = static_cast<int32_t>(std::min<int64_t>(1 + replay_rng_.geometric(1.0 - lambda_), max_len_));
+    l = static_cast<int32_t>(std::min<int64_t>(1 + c.replay_rng.geometric(1.0 - lambda_), max_len_));
     longest = std::max(longest, static_cast<int>(l));
   }
   WindowRequest req;
-  req.batch = static_cast<int>(cfg_.batch_size);
+  req.batch = static_cast<int>(c.cfg.batch_size);
   req.max_len = longest;
   req.lengths = lengths_;
-  replay_->sample_windows(req, replay_rng_, window_);
-  const auto w = window_tensors(window_, obs_dim_, act_dim_, 1);
-  const auto l = acer_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
-  step(l.actor, l.critic);
-  finish_stats(s, l);
+  c.replay->sample_windows(req, c.replay_rng, c.window);
+  const auto w = window_tensors(c.window, c.obs_dim, c.act_dim, 1);
+  const auto l = acer_losses(w, *c.actor, *c.critic, c.std_t, c.cfg.gamma, c.cfg.b, c.cfg.beta);
+  c.step(l.actor, l.critic);
+  c.finish_stats(s, l);
   s.add("window_len", w.length.to(torch::kFloat64).mean().item<double>());
   return s;
 }

@@ -8,19 +8,18 @@
 
 #include <cmath>
 
+#include "finerl/core/time_scaling.hpp"
+
 namespace finerl::acer {
 
-AcerNConfig AcerNConfig::read(const Config& c) {
-  AcerNConfig r;
-  CommonConfig def;  // authors' defaults/fastacer
-  def.std = 0.4;
-  def.actor_lr = 3e-5;
-  def.critic_lr = 1e-4;
-  def.b = 3.0;
-  def.beta = 0.1;
-  def.learning_starts = 10000;
-  r.common = CommonConfig::read(c, "acer-n", def);
-  r.n = c.get_int("acer-n.n", r.n, Range::closed(1, 10000));
+AcerNConfig AcerNConfig::from(const Config& c, const EnvSpec& spec) {
+  // The authors' defaults/fastacer.
+  const CommonConfig defaults{
+      .std = 0.4, .actor_lr = 3e-5, .critic_lr = 1e-4, .b = 3.0, .beta = 0.1, .learning_starts = 10000};
+  const TimeScaling ts{spec.time_divisor};
+  const AcerNConfig d;
+  AcerNConfig r{.common = CommonConfig::from(c, "acer-n", defaults, spec)};
+  r.n = ts.steps(c.get_int("acer-n.n", d.n, Range::closed(1, 10000)));
   return r;
 }
 
@@ -49,19 +48,20 @@ Losses acer_n_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
 }
 
 AcerNAgent::AcerNAgent(const AgentContext& ctx, const AcerNConfig& cfg)
-    : AcerAgentBase(ctx, "acer-n", cfg.common, 0, 1), n_(static_cast<int>(ts_.steps(cfg.n))) {}
+    : core_(ctx, "acer-n", cfg.common, 0, 1), n_(static_cast<int>(cfg.n)) {}
 
 void AcerNAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  act_white(obs, explore, action);  // a ~ N(A(s), sigma^2 I)
+  core_.act_white(obs, explore, action);  // a ~ N(A(s), sigma^2 I)
 }
 
 UpdateStats AcerNAgent::update() {
   UpdateStats s;
-  if (!replay_->can_sample()) return s;
-  const auto w = sample_windows(n_, 1);
-  const auto l = acer_n_losses(w, *actor_, *critic_, std_t_, gamma_, cfg_.b, cfg_.beta);
-  step(l.actor, l.critic);
-  finish_stats(s, l);
+  auto& c = core_;
+  if (!c.replay->can_sample()) return s;
+  const auto w = c.sample_windows(n_);
+  const auto l = acer_n_losses(w, *c.actor, *c.critic, c.std_t, c.cfg.gamma, c.cfg.b, c.cfg.beta);
+  c.step(l.actor, l.critic);
+  c.finish_stats(s, l);
   return s;
 }
 

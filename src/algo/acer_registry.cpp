@@ -12,23 +12,23 @@ std::vector<AgentFactoryEntry> acer_family_agents() {
   return {
       {"acer", "ACER: random-length trajectories, hard-truncated ratios (TNNLS/ICONIP baseline)",
        [](const AgentContext& c) -> std::unique_ptr<Agent> {
-         return std::make_unique<AcerAgent>(c, AcerConfig::read(c.config));
+         return std::make_unique<AcerAgent>(c, AcerConfig::from(c.config, c.spec));
        }},
       {"acer-n", "ACER with constant n and soft truncation (SusACER paper baseline)",
        [](const AgentContext& c) -> std::unique_ptr<Agent> {
-         return std::make_unique<AcerNAgent>(c, AcerNConfig::read(c.config));
+         return std::make_unique<AcerNAgent>(c, AcerNConfig::from(c.config, c.spec));
        }},
       {"acerac", "ACERAC (TNNLS): AR(1) actions, noise-value critic W(u, s)",
        [](const AgentContext& c) -> std::unique_ptr<Agent> {
-         return std::make_unique<AceracAgent>(c, AceracConfig::read(c.config));
+         return std::make_unique<AceracAgent>(c, AceracConfig::from(c.config, c.spec));
        }},
       {"acerac2020", "ACERAC (ICONIP 2020): AR(1) actions, V critic, average over n = 1..tau",
        [](const AgentContext& c) -> std::unique_ptr<Agent> {
-         return std::make_unique<Acerac2020Agent>(c, Acerac2020Config::read(c.config));
+         return std::make_unique<Acerac2020Agent>(c, Acerac2020Config::from(c.config, c.spec));
        }},
       {"susacer", "SusACER: sustained actions with a decreasing expected duration",
        [](const AgentContext& c) -> std::unique_ptr<Agent> {
-         return std::make_unique<SusacerAgent>(c, SusacerConfig::read(c.config));
+         return std::make_unique<SusacerAgent>(c, SusacerConfig::from(c.config, c.spec));
        }},
   };
 }

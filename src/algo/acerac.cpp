@@ -14,23 +14,22 @@
 
 #include <cmath>
 
+#include "finerl/core/time_scaling.hpp"
+
 namespace finerl::acer {
 
-AceracConfig AceracConfig::read(const Config& c) {
-  AceracConfig r;
-  CommonConfig def;  // the TNNLS runs' parameters.json in lychanl/acerac (docs/presets.md)
-  def.std = 0.4;
-  def.actor_lr = 1e-5;
-  def.critic_lr = 1e-4;
-  def.b = 2.0;
-  def.beta = 0.1;
-  def.learning_starts = 10000;
-  r.common = CommonConfig::read(c, "acerac", def);
-  r.n = c.get_int("acerac.n", r.n, Range::closed(1, 10000));
-  r.alpha = c.get_double("acerac.alpha", r.alpha, Range::half_open(0.0, 1.0));
-  r.compat_length_scaling = c.get_bool("acerac.compat_length_scaling", r.compat_length_scaling);
+AceracConfig AceracConfig::from(const Config& c, const EnvSpec& spec) {
+  // The TNNLS runs' parameters.json in lychanl/acerac (docs/presets.md).
+  const CommonConfig defaults{
+      .std = 0.4, .actor_lr = 1e-5, .critic_lr = 1e-4, .b = 2.0, .beta = 0.1, .learning_starts = 10000};
+  const TimeScaling ts{spec.time_divisor};
+  const AceracConfig d;
+  AceracConfig r{.common = CommonConfig::from(c, "acerac", defaults, spec)};
+  r.n = ts.steps(c.get_int("acerac.n", d.n, Range::closed(1, 10000)));
+  r.alpha = ts.alpha(c.get_double("acerac.alpha", d.alpha, Range::half_open(0.0, 1.0)));
+  r.compat_length_scaling = c.get_bool("acerac.compat_length_scaling", d.compat_length_scaling);
   r.compat_reward_discount_shift =
-      c.get_bool("acerac.compat_reward_discount_shift", r.compat_reward_discount_shift);
+      c.get_bool("acerac.compat_reward_discount_shift", d.compat_reward_discount_shift);
   return r;
 }
 
@@ -96,29 +95,40 @@ Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
 }
 
 AceracAgent::AceracAgent(const AgentContext& ctx, const AceracConfig& cfg)
-    : AcerAgentBase(ctx, "acerac", cfg.common, static_cast<int>(ctx.spec.action.dim()),
-                    static_cast<int>(ctx.spec.action.dim())),
-      n_(static_cast<int>(ts_.steps(cfg.n))),
-      params_{ts_.alpha(cfg.alpha),
-              gamma_,
-              cfg_.b,
-              cfg_.beta,
-              cfg.compat_length_scaling,
-              cfg.compat_reward_discount_shift},
-      noise_(Ar1Spec{ts_.alpha(cfg.alpha), std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
+    : core_(ctx, "acerac", cfg.common, static_cast<int>(ctx.spec.action.dim()),
+            static_cast<int>(ctx.spec.action.dim())),
+      n_(static_cast<int>(cfg.n)),
+      params_{.alpha = cfg.alpha,
+              .gamma = cfg.common.gamma,
+              .b = cfg.common.b,
+              .beta = cfg.common.beta,
+              .compat_length_scaling = cfg.compat_length_scaling,
+              .compat_reward_discount_shift = cfg.compat_reward_discount_shift},
+      noise_(Ar1Spec{cfg.alpha, std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
       xi_(ctx.spec.action.dim()) {}
 
 void AceracAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1) (TNNLS eq. 4)
+  core_.act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1) (TNNLS eq. 4)
+}
+
+void AceracAgent::save(Archive& ar) const {
+  core_.save(ar);
+  noise_.save(ar, "agent/noise");
+}
+
+void AceracAgent::load(const Archive& ar) {
+  core_.load(ar);
+  noise_.load(ar, "agent/noise");
 }
 
 UpdateStats AceracAgent::update() {
   UpdateStats s;
-  if (!replay_->can_sample()) return s;
-  const auto w = sample_windows(n_, act_dim_);
-  const auto l = acerac_losses(w, *actor_, *critic_, std_t_, params_);
-  step(l.actor, l.critic);
-  finish_stats(s, l);
+  auto& c = core_;
+  if (!c.replay->can_sample()) return s;
+  const auto w = c.sample_windows(n_);
+  const auto l = acerac_losses(w, *c.actor, *c.critic, c.std_t, params_);
+  c.step(l.actor, l.critic);
+  c.finish_stats(s, l);
   return s;
 }
 

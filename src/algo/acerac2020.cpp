@@ -6,21 +6,20 @@
 //   ln pi^n d_i^n - grad L(s_i),   critic ascent (1/tau) sum_n grad V(s_i) d_i^n.
 #include "finerl/algo/acerac2020.hpp"
 
+#include "finerl/core/time_scaling.hpp"
+
 namespace finerl::acer {
 
-Acerac2020Config Acerac2020Config::read(const Config& c) {
-  Acerac2020Config r;
-  CommonConfig def;  // ICONIP 2020 Table 1 (Ant / HalfCheetah / Hopper column)
-  def.std = 0.4;
-  def.actor_lr = 3e-5;
-  def.critic_lr = 6e-5;
-  def.b = 2.0;
-  def.beta = 0.001;
-  def.learning_starts = 1000;
-  r.common = CommonConfig::read(c, "acerac2020", def);
-  r.n = c.get_int("acerac2020.n", r.n, Range::closed(1, 10000));
-  r.alpha = c.get_double("acerac2020.alpha", r.alpha, Range::half_open(0.0, 1.0));
-  r.compat_length_scaling = c.get_bool("acerac2020.compat_length_scaling", r.compat_length_scaling);
+Acerac2020Config Acerac2020Config::from(const Config& c, const EnvSpec& spec) {
+  // ICONIP 2020 Table 1 (Ant / HalfCheetah / Hopper column).
+  const CommonConfig defaults{
+      .std = 0.4, .actor_lr = 3e-5, .critic_lr = 6e-5, .b = 2.0, .beta = 0.001, .learning_starts = 1000};
+  const TimeScaling ts{spec.time_divisor};
+  const Acerac2020Config d;
+  Acerac2020Config r{.common = CommonConfig::from(c, "acerac2020", defaults, spec)};
+  r.n = ts.steps(c.get_int("acerac2020.n", d.n, Range::closed(1, 10000)));
+  r.alpha = ts.alpha(c.get_double("acerac2020.alpha", d.alpha, Range::half_open(0.0, 1.0)));
+  r.compat_length_scaling = c.get_bool("acerac2020.compat_length_scaling", d.compat_length_scaling);
   return r;
 }
 
@@ -61,23 +60,38 @@ Losses acerac2020_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl
 }
 
 Acerac2020Agent::Acerac2020Agent(const AgentContext& ctx, const Acerac2020Config& cfg)
-    : AcerAgentBase(ctx, "acerac2020", cfg.common, 0, static_cast<int>(ctx.spec.action.dim())),
-      n_(static_cast<int>(ts_.steps(cfg.n))),
-      params_{ts_.alpha(cfg.alpha), gamma_, cfg_.b, cfg_.beta, cfg.compat_length_scaling},
-      noise_(Ar1Spec{ts_.alpha(cfg.alpha), std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
+    : core_(ctx, "acerac2020", cfg.common, 0, static_cast<int>(ctx.spec.action.dim())),
+      n_(static_cast<int>(cfg.n)),
+      params_{.alpha = cfg.alpha,
+              .gamma = cfg.common.gamma,
+              .b = cfg.common.b,
+              .beta = cfg.common.beta,
+              .compat_length_scaling = cfg.compat_length_scaling},
+      noise_(Ar1Spec{cfg.alpha, std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
       xi_(ctx.spec.action.dim()) {}
 
 void Acerac2020Agent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1)
+  core_.act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1)
+}
+
+void Acerac2020Agent::save(Archive& ar) const {
+  core_.save(ar);
+  noise_.save(ar, "agent/noise");
+}
+
+void Acerac2020Agent::load(const Archive& ar) {
+  core_.load(ar);
+  noise_.load(ar, "agent/noise");
 }
 
 UpdateStats Acerac2020Agent::update() {
   UpdateStats s;
-  if (!replay_->can_sample()) return s;
-  const auto w = sample_windows(n_, act_dim_);
-  const auto l = acerac2020_losses(w, *actor_, *critic_, std_t_, params_);
-  step(l.actor, l.critic);
-  finish_stats(s, l);
+  auto& c = core_;
+  if (!c.replay->can_sample()) return s;
+  const auto w = c.sample_windows(n_);
+  const auto l = acerac2020_losses(w, *c.actor, *c.critic, c.std_t, params_);
+  c.step(l.actor, l.critic);
+  c.finish_stats(s, l);
   return s;
 }
 

@@ -4,6 +4,7 @@
 
 #include "finerl/algo/step_record.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/core/time_scaling.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/optim.hpp"
 
@@ -18,7 +19,6 @@ torch::Tensor view(const std::vector<float>& v, std::vector<int64_t> shape) {
 }  // namespace
 
 // ---- math
-// ------------------------------------------------------------------------------------------------------
 
 torch::Tensor soft_truncate(const torch::Tensor& x, double b) {
   return b * torch::tanh(x / b);
@@ -75,7 +75,6 @@ torch::Tensor n_step_advantages(const torch::Tensor& reward, const torch::Tensor
 }
 
 // ---- replay glue
-// -----------------------------------------------------------------------------------------------
 
 WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int beh_dim) {
   const int64_t B = w.batch, n = w.max_len;
@@ -95,31 +94,31 @@ WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int
 }
 
 // ---- config
-// ----------------------------------------------------------------------------------------------------
 
-CommonConfig CommonConfig::read(const Config& c, const std::string& s, const CommonConfig& d) {
-  CommonConfig r;
+CommonConfig CommonConfig::from(const Config& c, const std::string& s, const CommonConfig& d,
+                                const EnvSpec& spec) {
+  const TimeScaling ts{spec.time_divisor};
   const auto k = [&](const char* name) { return s + "." + name; };
-  r.gamma = c.get_double(k("gamma"), d.gamma, Range::open(0.0, 1.0));
-  r.std = c.get_double(k("std"), d.std, Range::positive());
-  r.actor_lr = c.get_double(k("actor_lr"), d.actor_lr, Range::positive());
-  r.critic_lr = c.get_double(k("critic_lr"), d.critic_lr, Range::positive());
-  r.b = c.get_double(k("b"), d.b, Range::positive());
-  r.beta = c.get_double(k("beta"), d.beta, Range::non_negative());
-  r.adam_eps = c.get_double(k("adam_eps"), d.adam_eps, Range::positive());
-  r.memory_size = c.get_int(k("memory_size"), d.memory_size, Range::at_least(1));
-  r.learning_starts = c.get_int(k("learning_starts"), d.learning_starts, Range::non_negative());
-  r.batch_size = c.get_int(k("batch_size"), d.batch_size, Range::at_least(1));
-  r.update_every = c.get_int(k("update_every"), d.update_every, Range::at_least(1));
-  r.actor_hidden = c.get_int_list(k("actor_hidden"), d.actor_hidden, Range::at_least(1));
-  r.critic_hidden = c.get_int_list(k("critic_hidden"), d.critic_hidden, Range::at_least(1));
-  r.activation = c.get_string(k("activation"), d.activation, {"tanh", "relu"});
-  r.init = c.get_string(k("init"), d.init, {"normc", "torch"});
-  return r;
+  return {
+      .gamma = ts.gamma(c.get_double(k("gamma"), d.gamma, Range::open(0.0, 1.0))),
+      .std = c.get_double(k("std"), d.std, Range::positive()),
+      .actor_lr = c.get_double(k("actor_lr"), d.actor_lr, Range::positive()),
+      .critic_lr = c.get_double(k("critic_lr"), d.critic_lr, Range::positive()),
+      .b = c.get_double(k("b"), d.b, Range::positive()),
+      .beta = c.get_double(k("beta"), d.beta, Range::non_negative()),
+      .adam_eps = c.get_double(k("adam_eps"), d.adam_eps, Range::positive()),
+      .memory_size = ts.steps(c.get_int(k("memory_size"), d.memory_size, Range::at_least(1))),
+      .learning_starts = ts.steps(c.get_int(k("learning_starts"), d.learning_starts, Range::non_negative())),
+      .batch_size = c.get_int(k("batch_size"), d.batch_size, Range::at_least(1)),
+      .update_every = ts.steps(c.get_int(k("update_every"), d.update_every, Range::at_least(1))),
+      .actor_hidden = c.get_int_list(k("actor_hidden"), d.actor_hidden, Range::at_least(1)),
+      .critic_hidden = c.get_int_list(k("critic_hidden"), d.critic_hidden, Range::at_least(1)),
+      .activation = c.get_string(k("activation"), d.activation, {"tanh", "relu"}),
+      .init = c.get_string(k("init"), d.init, {"normc", "torch"}),
+  };
 }
 
 // ---- init
-// ------------------------------------------------------------------------------------------------------
 
 void init_mlp(nn::MlpImpl& mlp, nn::Init init, double head_gain, at::Generator& gen) {
   torch::NoGradGuard no_grad;
@@ -145,107 +144,103 @@ void init_mlp(nn::MlpImpl& mlp, nn::Init init, double head_gain, at::Generator& 
   }
 }
 
-// ---- base agent
-// ------------------------------------------------------------------------------------------------
+// ---- shared agent parts
 
-AcerAgentBase::AcerAgentBase(const AgentContext& ctx, std::string section, const CommonConfig& cfg,
-                             int critic_extra_inputs, int behaviour_dim)
-    : spec_(ctx.spec),
-      section_(std::move(section)),
-      cfg_(cfg),
-      ts_{ctx.spec.time_divisor},
-      obs_dim_(static_cast<int>(ctx.spec.observation.dim())),
-      act_dim_(static_cast<int>(ctx.spec.action.dim())),
-      gamma_(ts_.gamma(cfg.gamma)) {
-  const auto act = nn::parse_activation(cfg_.activation);
-  const auto init = nn::parse_init(cfg_.init);
-  auto gen = nn::make_generator(Rng::derive(ctx.seed, section_ + "/init").next_u64());
-  actor_ = nn::Mlp(nn::MlpSpec{obs_dim_, cfg_.actor_hidden, act_dim_, act, init});
-  critic_ = nn::Mlp(nn::MlpSpec{obs_dim_ + critic_extra_inputs, cfg_.critic_hidden, 1, act, init});
-  init_mlp(*actor_, init, 1.0, gen);
-  init_mlp(*critic_, init, 1.0, gen);
-  actor_opt_ = nn::make_adam(actor_->parameters(), {cfg_.actor_lr, 0.9, 0.999, cfg_.adam_eps});
-  critic_opt_ = nn::make_adam(critic_->parameters(), {cfg_.critic_lr, 0.9, 0.999, cfg_.adam_eps});
-  replay_ = std::make_unique<ReplayBuffer>(
-      ReplaySpec{ts_.steps(cfg_.memory_size), obs_dim_, act_dim_, behaviour_dim});
-  explore_rng_ = Rng::derive(ctx.seed, section_ + "/explore");
-  replay_rng_ = Rng::derive(ctx.seed, section_ + "/replay");
-  std_t_ = torch::full({act_dim_}, cfg_.std, torch::kFloat32);
-  behaviour_.assign(static_cast<size_t>(behaviour_dim), 0.0f);
-  mean_buf_.assign(static_cast<size_t>(act_dim_), 0.0f);
+AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfig& cfg_,
+                   int critic_extra_inputs, int behaviour_dim_)
+    : name(std::move(name_)),
+      cfg(cfg_),
+      obs_dim(static_cast<int>(ctx.spec.observation.dim())),
+      act_dim(static_cast<int>(ctx.spec.action.dim())),
+      behaviour_dim(behaviour_dim_) {
+  const auto act = nn::parse_activation(cfg.activation);
+  const auto init = nn::parse_init(cfg.init);
+  auto gen = nn::make_generator(Rng::derive(ctx.seed, name + "/init").next_u64());
+  actor = nn::Mlp(nn::MlpSpec{obs_dim, cfg.actor_hidden, act_dim, act, init});
+  critic = nn::Mlp(nn::MlpSpec{obs_dim + critic_extra_inputs, cfg.critic_hidden, 1, act, init});
+  init_mlp(*actor, init, 1.0, gen);
+  init_mlp(*critic, init, 1.0, gen);
+  actor_opt = nn::make_adam(actor->parameters(), {cfg.actor_lr, 0.9, 0.999, cfg.adam_eps});
+  critic_opt = nn::make_adam(critic->parameters(), {cfg.critic_lr, 0.9, 0.999, cfg.adam_eps});
+  replay = std::make_unique<ReplayBuffer>(ReplaySpec{cfg.memory_size, obs_dim, act_dim, behaviour_dim});
+  explore_rng = Rng::derive(ctx.seed, name + "/explore");
+  replay_rng = Rng::derive(ctx.seed, name + "/replay");
+  std_t = torch::full({act_dim}, cfg.std, torch::kFloat32);
+  behaviour.assign(static_cast<size_t>(behaviour_dim), 0.0f);
+  mean_buf.assign(static_cast<size_t>(act_dim), 0.0f);
 }
 
-UpdateSchedule AcerAgentBase::schedule() const {
+UpdateSchedule AcerCore::schedule() const {
   // Learning start x d, one update every d env steps (updates per physical second unchanged; sources in
-  // docs/presets.md, "Time divisor d: which rule comes from where").
-  return {ts_.steps(cfg_.learning_starts), ts_.steps(cfg_.update_every), 1};
+  // docs/presets.md, "Time divisor d: which rule comes from where"); both scaled by CommonConfig::from.
+  return {cfg.learning_starts, cfg.update_every, 1};
 }
 
-void AcerAgentBase::actor_mean(std::span<const float> obs, std::span<float> out) {
+void AcerCore::actor_mean(std::span<const float> obs, std::span<float> out) {
   torch::InferenceMode guard;
-  const auto x = torch::from_blob(const_cast<float*>(obs.data()), {1, obs_dim_}, torch::kFloat32);
-  const auto y = actor_->forward(x).contiguous();
-  std::copy_n(y.data_ptr<float>(), act_dim_, out.data());
+  const auto x = torch::from_blob(const_cast<float*>(obs.data()), {1, obs_dim}, torch::kFloat32);
+  const auto y = actor->forward(x).contiguous();
+  std::copy_n(y.data_ptr<float>(), act_dim, out.data());
 }
 
-double AcerAgentBase::sample_gaussian(double std, std::span<float> action) {
+double AcerCore::sample_gaussian(double std, std::span<float> action) {
   double logp = 0.0;
-  for (size_t i = 0; i < mean_buf_.size(); ++i) {
-    const double z = explore_rng_.normal();
-    action[i] = static_cast<float>(mean_buf_[i] + std * z);
+  for (size_t i = 0; i < mean_buf.size(); ++i) {
+    const double z = explore_rng.normal();
+    action[i] = static_cast<float>(mean_buf[i] + std * z);
     logp += -0.5 * z * z - std::log(std) - 0.5 * kLog2Pi;
   }
   return logp;
 }
 
-void AcerAgentBase::act_white(std::span<const float> obs, bool explore, std::span<float> action) {
-  actor_mean(obs, mean_buf_);
+void AcerCore::act_white(std::span<const float> obs, bool explore, std::span<float> action) {
+  actor_mean(obs, mean_buf);
   if (!explore) {
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    std::copy(mean_buf.begin(), mean_buf.end(), action.begin());
     return;
   }
-  behaviour_[0] = static_cast<float>(sample_gaussian(cfg_.std, action));
+  behaviour[0] = static_cast<float>(sample_gaussian(cfg.std, action));
 }
 
-void AcerAgentBase::act_ar1(std::span<const float> obs, bool explore, std::span<float> action,
-                            Ar1Process& noise, std::span<float> xi) {
-  actor_mean(obs, mean_buf_);
+void AcerCore::act_ar1(std::span<const float> obs, bool explore, std::span<float> action, Ar1Process& noise,
+                       std::span<float> xi) {
+  actor_mean(obs, mean_buf);
   if (!explore) {
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    std::copy(mean_buf.begin(), mean_buf.end(), action.begin());
     return;
   }
-  noise.sample(explore_rng_, xi);
-  for (size_t k = 0; k < mean_buf_.size(); ++k) {
-    action[k] = mean_buf_[k] + xi[k];
-    behaviour_[k] = mean_buf_[k];
+  noise.sample(explore_rng, xi);
+  for (size_t k = 0; k < mean_buf.size(); ++k) {
+    action[k] = mean_buf[k] + xi[k];
+    behaviour[k] = mean_buf[k];
   }
 }
 
-WindowTensors AcerAgentBase::sample_windows(int n, int behaviour_dim, bool flagged_starts) {
+WindowTensors AcerCore::sample_windows(int n, bool flagged_starts) {
   WindowRequest req;
-  req.batch = static_cast<int>(cfg_.batch_size);
+  req.batch = static_cast<int>(cfg.batch_size);
   req.max_len = n;
   req.flagged_starts = flagged_starts;
-  replay_->sample_windows(req, replay_rng_, window_);
-  return window_tensors(window_, obs_dim_, act_dim_, behaviour_dim);
+  replay->sample_windows(req, replay_rng, window);
+  return window_tensors(window, obs_dim, act_dim, behaviour_dim);
 }
 
-void AcerAgentBase::push(const Transition& t, bool flagged) {
-  replay_->push(to_step_record(t, behaviour_, flagged));
-  ++env_steps_;
+void AcerCore::push(const Transition& t, bool flagged) {
+  replay->push(to_step_record(t, behaviour, flagged));
+  ++env_steps;
 }
 
-void AcerAgentBase::step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss) {
-  actor_opt_->zero_grad();
-  critic_opt_->zero_grad();
-  actor_loss.backward({}, /*retain_graph=*/true, false, actor_->parameters());
-  critic_loss.backward({}, false, false, critic_->parameters());
-  actor_opt_->step();
-  critic_opt_->step();
+void AcerCore::step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss) {
+  actor_opt->zero_grad();
+  critic_opt->zero_grad();
+  actor_loss.backward({}, /*retain_graph=*/true, false, actor->parameters());
+  critic_loss.backward({}, false, false, critic->parameters());
+  actor_opt->step();
+  critic_opt->step();
 }
 
-void AcerAgentBase::finish_stats(UpdateStats& s, const Losses& l) {
-  ++updates_;
+void AcerCore::finish_stats(UpdateStats& s, const Losses& l) {
+  ++updates;
   s.add("actor_loss", l.actor.item<double>());
   s.add("critic_loss", l.critic.item<double>());
   s.add("rho_mean", l.rho.mean().item<double>());
@@ -254,52 +249,59 @@ void AcerAgentBase::finish_stats(UpdateStats& s, const Losses& l) {
   s.add("d_abs", l.d.abs().mean().item<double>());
 }
 
-void AcerAgentBase::save(Archive& ar) const {
-  nn::save_module(ar, "agent/actor", *actor_);
-  nn::save_module(ar, "agent/critic", *critic_);
-  nn::save_optimizer(ar, "agent/actor_opt", *actor_opt_);
-  nn::save_optimizer(ar, "agent/critic_opt", *critic_opt_);
-  replay_->save(ar, "agent/replay");
-  ar.put_rng("agent/rng/explore", explore_rng_);
-  ar.put_rng("agent/rng/replay", replay_rng_);
-  ar.put_vector("agent/behaviour", behaviour_);
-  ar.put("agent/env_steps", env_steps_);
-  ar.put("agent/updates", updates_);
-  ar.put_string("agent/algo", section_);
-  save_extra(ar);
+namespace {
+// Checkpoints written before the agents shared one key scheme (docs/algorithms.md, "Checkpoints") used
+// agent/actor_opt, agent/critic_opt and agent/env_steps; they are read under those names when the new one is
+// missing.
+const std::string& key_or_legacy(const Archive& ar, const std::string& key, const std::string& legacy) {
+  return ar.has(key) || !ar.has(legacy) ? key : legacy;
+}
+}  // namespace
+
+void AcerCore::save(Archive& ar) const {
+  ar.put_string("agent/algo", name);
+  nn::save_module(ar, "agent/actor", *actor);
+  nn::save_module(ar, "agent/critic", *critic);
+  nn::save_optimizer(ar, "agent/opt/actor", *actor_opt);
+  nn::save_optimizer(ar, "agent/opt/critic", *critic_opt);
+  replay->save(ar, "agent/replay");
+  ar.put_rng("agent/rng/explore", explore_rng);
+  ar.put_rng("agent/rng/replay", replay_rng);
+  ar.put_vector("agent/behaviour", behaviour);
+  ar.put("agent/steps", env_steps);
+  ar.put("agent/updates", updates);
 }
 
-void AcerAgentBase::load(const Archive& ar) {
-  if (ar.has("agent/algo") && ar.get_string("agent/algo") != section_)
-    throw CheckpointError("checkpoint holds a '" + ar.get_string("agent/algo") + "' agent, not '" + section_ +
+void AcerCore::load(const Archive& ar) {
+  if (ar.has("agent/algo") && ar.get_string("agent/algo") != name)
+    throw CheckpointError("checkpoint holds a '" + ar.get_string("agent/algo") + "' agent, not '" + name +
                           "'");
-  nn::load_module(ar, "agent/actor", *actor_);
-  nn::load_module(ar, "agent/critic", *critic_);
-  nn::load_optimizer(ar, "agent/actor_opt", *actor_opt_);
-  nn::load_optimizer(ar, "agent/critic_opt", *critic_opt_);
-  replay_->load(ar, "agent/replay");
-  ar.get_rng("agent/rng/explore", explore_rng_);
-  ar.get_rng("agent/rng/replay", replay_rng_);
-  ar.get_into("agent/behaviour", std::span<float>(behaviour_));
-  env_steps_ = ar.get<int64_t>("agent/env_steps");
-  updates_ = ar.get<int64_t>("agent/updates");
-  load_extra(ar);
+  nn::load_module(ar, "agent/actor", *actor);
+  nn::load_module(ar, "agent/critic", *critic);
+  nn::load_optimizer(ar, key_or_legacy(ar, "agent/opt/actor", "agent/actor_opt"), *actor_opt);
+  nn::load_optimizer(ar, key_or_legacy(ar, "agent/opt/critic", "agent/critic_opt"), *critic_opt);
+  replay->load(ar, "agent/replay");
+  ar.get_rng("agent/rng/explore", explore_rng);
+  ar.get_rng("agent/rng/replay", replay_rng);
+  ar.get_into("agent/behaviour", std::span<float>(behaviour));
+  env_steps = ar.get<int64_t>(key_or_legacy(ar, "agent/steps", "agent/env_steps"));
+  updates = ar.get<int64_t>("agent/updates");
 }
 
-void AcerAgentBase::save_policy(Archive& ar) const {
-  nn::save_module(ar, "policy/actor", *actor_);
-  ar.put_string("policy/algo", section_);
+void AcerCore::save_policy(Archive& ar) const {
+  nn::save_module(ar, "policy/actor", *actor);
+  ar.put_string("policy/algo", name);
 }
 
-void AcerAgentBase::load_policy(const Archive& ar) {
-  if (ar.has("policy/algo") && ar.get_string("policy/algo") != section_)
-    throw CheckpointError("policy file holds a '" + ar.get_string("policy/algo") + "' policy, not '" +
-                          section_ + "'");
-  nn::load_module(ar, "policy/actor", *actor_);
+void AcerCore::load_policy(const Archive& ar) {
+  if (ar.has("policy/algo") && ar.get_string("policy/algo") != name)
+    throw CheckpointError("policy file holds a '" + ar.get_string("policy/algo") + "' policy, not '" + name +
+                          "'");
+  nn::load_module(ar, "policy/actor", *actor);
 }
 
-bool AcerAgentBase::export_policy(const std::string& path) const {
-  nn::export_module(*actor_, path);
+bool AcerCore::export_policy(const std::string& path) const {
+  nn::export_module(*actor, path);
   return true;
 }
 

@@ -13,23 +13,22 @@
 
 #include <cmath>
 
+#include "finerl/core/time_scaling.hpp"
+
 namespace finerl::acer {
 
-SusacerConfig SusacerConfig::read(const Config& c) {
-  SusacerConfig r;
-  CommonConfig def;  // authors' defaults/susacer
-  def.std = 0.4;
-  def.actor_lr = 3e-5;
-  def.critic_lr = 1e-4;
-  def.b = 3.0;
-  def.beta = 0.1;
-  def.learning_starts = 10000;
-  r.common = CommonConfig::read(c, "susacer", def);
-  r.n = c.get_int("susacer.n", r.n, Range::closed(1, 10000));
-  r.e0 = c.get_double("susacer.e0", r.e0, Range::at_least(1.0));
-  r.t_e = c.get_double("susacer.t_e", r.t_e, Range::positive());
-  r.compat_constant_std = c.get_bool("susacer.compat_constant_std", r.compat_constant_std);
-  r.compat_decision_fraction = c.get_bool("susacer.compat_decision_fraction", r.compat_decision_fraction);
+SusacerConfig SusacerConfig::from(const Config& c, const EnvSpec& spec) {
+  // The authors' defaults/susacer.
+  const CommonConfig defaults{
+      .std = 0.4, .actor_lr = 3e-5, .critic_lr = 1e-4, .b = 3.0, .beta = 0.1, .learning_starts = 10000};
+  const TimeScaling ts{spec.time_divisor};
+  const SusacerConfig d;
+  SusacerConfig r{.common = CommonConfig::from(c, "susacer", defaults, spec)};
+  r.n = ts.steps(c.get_int("susacer.n", d.n, Range::closed(1, 10000)));
+  r.e0 = c.get_double("susacer.e0", d.e0, Range::at_least(1.0));
+  r.t_e = static_cast<double>(ts.steps(1)) * c.get_double("susacer.t_e", d.t_e, Range::positive());
+  r.compat_constant_std = c.get_bool("susacer.compat_constant_std", d.compat_constant_std);
+  r.compat_decision_fraction = c.get_bool("susacer.compat_decision_fraction", d.compat_decision_fraction);
   return r;
 }
 
@@ -70,28 +69,30 @@ Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& c
 }
 
 SusacerAgent::SusacerAgent(const AgentContext& ctx, const SusacerConfig& cfg)
-    : AcerAgentBase(ctx, "susacer", cfg.common, 0, kSusBehaviourDim),
-      n_(static_cast<int>(ts_.steps(cfg.n))),
+    : core_(ctx, "susacer", cfg.common, 0, kSusBehaviourDim),
+      n_(static_cast<int>(cfg.n)),
       constant_std_(cfg.compat_constant_std),
       decision_fraction_(cfg.compat_decision_fraction),
-      sustain_(SustainSchedule{cfg.e0, static_cast<double>(ts_.steps(1)) * cfg.t_e}, n_),  // L_max = n
+      sustain_(SustainSchedule{cfg.e0, cfg.t_e}, n_),  // L_max = n
       last_action_(ctx.spec.action.dim(), 0.0f) {}
 
 double SusacerAgent::behaviour_std() const {
-  return constant_std_ ? cfg_.std : cfg_.std / std::sqrt(expected_duration());
+  const double std = core_.cfg.std;
+  return constant_std_ ? std : std / std::sqrt(expected_duration());
 }
 
 void SusacerAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
-  actor_mean(obs, mean_buf_);
+  auto& c = core_;
+  c.actor_mean(obs, c.mean_buf);
   if (!explore) {  // evaluation: A(s), no noise, no sustain
-    std::copy(mean_buf_.begin(), mean_buf_.end(), action.begin());
+    std::copy(c.mean_buf.begin(), c.mean_buf.end(), action.begin());
     return;
   }
-  const SustainDecision dec = sustain_.step(env_steps_, explore_rng_);
+  const SustainDecision dec = sustain_.step(c.env_steps, c.explore_rng);
   const double sigma_t = behaviour_std();
   // A fresh a~ is drawn every step (also when it is discarded), so the stream does not depend on the
   // decisions.
-  const double logpa = sample_gaussian(sigma_t, action);
+  const double logpa = c.sample_gaussian(sigma_t, action);
   double log_env = logpa;
   if (dec.kind == SustainKind::Sustained) {
     std::copy(last_action_.begin(), last_action_.end(), action.begin());
@@ -99,43 +100,47 @@ void SusacerAgent::act(std::span<const float> obs, bool explore, std::span<float
   } else if (dec.kind == SustainKind::Chosen) {
     log_env = std::log(dec.p) + logpa;
   }
-  behaviour_[kLogPiEnv] = static_cast<float>(log_env);
-  behaviour_[kLogPiA] = static_cast<float>(logpa);
-  behaviour_[kKind] = static_cast<float>(static_cast<int>(dec.kind));
+  c.behaviour[kLogPiEnv] = static_cast<float>(log_env);
+  c.behaviour[kLogPiA] = static_cast<float>(logpa);
+  c.behaviour[kKind] = static_cast<float>(static_cast<int>(dec.kind));
   last_flagged_ = !dec.sustained();
   std::copy(action.begin(), action.end(), last_action_.begin());
 }
 
 void SusacerAgent::observe(const Transition& t) {
   if (last_flagged_) ++decisions_;
-  push(t, last_flagged_);
+  core_.push(t, last_flagged_);
 }
 
 UpdateStats SusacerAgent::update() {
   UpdateStats s;
-  if (!replay_->can_sample()) return s;
-  const auto w = sample_windows(n_, kSusBehaviourDim, /*flagged_starts=*/true);  // starts at decisions (T_a)
+  auto& c = core_;
+  if (!c.replay->can_sample()) return s;
+  const auto w = c.sample_windows(n_, /*flagged_starts=*/true);  // starts at decisions (T_a)
   const double e_now = expected_duration();
-  const auto std_now = torch::full({act_dim_}, behaviour_std(), torch::kFloat32);
-  SusacerParams p{gamma_, cfg_.b, cfg_.beta, 1.0 / e_now, 0.0};
+  const auto std_now = torch::full({c.act_dim}, behaviour_std(), torch::kFloat32);
+  SusacerParams p{
+      .gamma = c.cfg.gamma, .b = c.cfg.b, .beta = c.cfg.beta, .p = 1.0 / e_now, .log_weight = 0.0};
   // Compat: K/N, approximated by the share of decision steps among all steps pushed so far.
-  if (decision_fraction_ && env_steps_ > 0)
-    p.log_weight = std::log(static_cast<double>(decisions_) / static_cast<double>(env_steps_));
-  const auto l = susacer_losses(w, *actor_, *critic_, std_now, p);
-  step(l.actor, l.critic);
-  finish_stats(s, l);
+  if (decision_fraction_ && c.env_steps > 0)
+    p.log_weight = std::log(static_cast<double>(decisions_) / static_cast<double>(c.env_steps));
+  const auto l = susacer_losses(w, *c.actor, *c.critic, std_now, p);
+  c.step(l.actor, l.critic);
+  c.finish_stats(s, l);
   s.add("expected_duration", e_now);
   return s;
 }
 
-void SusacerAgent::save_extra(Archive& ar) const {
+void SusacerAgent::save(Archive& ar) const {
+  core_.save(ar);
   sustain_.save(ar, "agent/sustain");
   ar.put_vector("agent/last_action", last_action_);
   ar.put<uint8_t>("agent/last_flagged", last_flagged_ ? 1 : 0);
   ar.put("agent/decisions", decisions_);
 }
 
-void SusacerAgent::load_extra(const Archive& ar) {
+void SusacerAgent::load(const Archive& ar) {
+  core_.load(ar);
   sustain_.load(ar, "agent/sustain");
   ar.get_into("agent/last_action", std::span<float>(last_action_));
   last_flagged_ = ar.get<uint8_t>("agent/last_flagged") != 0;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "finerl/algo/acer.hpp"
@@ -604,13 +605,13 @@ TEST(Config, RejectsOutOfRangeValues) {
   auto env = make_env("Pendulum");
   Config cfg;
   cfg.set("acerac.alpha", "1.5");
-  EXPECT_THROW(AceracConfig::read(cfg), ConfigError);
+  EXPECT_THROW(AceracConfig::from(cfg, env->spec()), ConfigError);
   Config c2;
   c2.set("susacer.e0", "0.5");
-  EXPECT_THROW(SusacerConfig::read(c2), ConfigError);
+  EXPECT_THROW(SusacerConfig::from(c2, env->spec()), ConfigError);
   Config c3;
   c3.set("acer.lambda", "1");
-  EXPECT_THROW(AcerConfig::read(c3), ConfigError);
+  EXPECT_THROW(AcerConfig::from(c3, env->spec()), ConfigError);
 }
 
 // ---- agents on Pendulum
@@ -707,6 +708,43 @@ TEST_P(AgentTest, SaveLoadRoundTripGivesIdenticalActionsAndUpdates) {
   EXPECT_EQ(act1, act2);
   EXPECT_EQ(st1, st2);
   EXPECT_FALSE(st1.empty());
+}
+
+// Checkpoints written before the agents shared one key scheme (agent/actor_opt, agent/critic_opt,
+// agent/env_steps instead of agent/opt/actor, agent/opt/critic, agent/steps) still load, whole
+// (docs/algorithms.md, "Checkpoints").
+TEST_P(AgentTest, LoadsCheckpointWithOldKeyNames) {
+  const std::string algo = GetParam();
+  const Config cfg = small_config(algo, 50);
+  Runner run;
+  auto a = make(algo, run.env->spec(), cfg, 7);
+  run.run(*a, 120, [](const UpdateStats&) {});
+  Archive now;
+  a->save(now);
+  const std::map<std::string, std::string> old_names = {{"agent/opt/actor", "agent/actor_opt"},
+                                                        {"agent/opt/critic", "agent/critic_opt"},
+                                                        {"agent/steps", "agent/env_steps"}};
+  Archive old;
+  for (const auto& k : now.keys()) {
+    const auto it = old_names.find(k);
+    old.put_bytes(it == old_names.end() ? k : it->second, now.get_bytes(k));
+  }
+  for (const auto& [k, o] : old_names) ASSERT_TRUE(old.has(o) && !old.has(k)) << k;
+  auto b = make(algo, run.env->spec(), cfg, 999);
+  b->load(old);
+  Archive resaved;
+  b->save(resaved);
+  EXPECT_EQ(resaved.get<int64_t>("agent/steps"), 120);
+  std::vector<float> x(1), y(1);
+  std::vector<double> sa, sb;
+  for (int i = 0; i < 3; ++i) {  // later updates depend on the Adam moments loaded from the old keys
+    a->act(run.obs, true, x);
+    b->act(run.obs, true, y);
+    EXPECT_EQ(x, y);
+    sa.push_back(stat(a->update(), "actor_loss"));
+    sb.push_back(stat(b->update(), "actor_loss"));
+  }
+  EXPECT_EQ(sa, sb);
 }
 
 TEST_P(AgentTest, PendulumSmokeRunFiniteLossesAndFallingTdError) {

@@ -7,26 +7,35 @@
 
 namespace finerl::acer {
 
+// Values for the env's time divisor d (docs/algorithms.md, "Time divisor d"), as the baselines' from().
 struct AcerConfig {
   CommonConfig common;
-  double lambda = 0.9;  // base value; lambda_d = 1 - (1 - lambda) / d
+  double lambda = 0.9;  // per step: lambda_d = 1 - (1 - lambda) / d of the base value
   int64_t max_len = 0;  // cap on the trajectory length (0 = auto: 1 + ceil(10 / (1 - lambda_d)))
-  static AcerConfig read(const Config& c);
+  static AcerConfig from(const Config& c, const EnvSpec& spec);
 };
 
 // The ACER losses of one window batch (lengths inside `w`). std: [act].
 Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic, const torch::Tensor& std,
                    double gamma, double b, double beta);
 
-class AcerAgent final : public AcerAgentBase {
+class AcerAgent final : public Agent {
  public:
   AcerAgent(const AgentContext& ctx, const AcerConfig& cfg);
+  std::string name() const override { return core_.name; }
+  UpdateSchedule schedule() const override { return core_.schedule(); }
   void act(std::span<const float> obs, bool explore, std::span<float> action) override;
-  void observe(const Transition& t) override { push(t); }
+  void observe(const Transition& t) override { core_.push(t); }
   void on_episode_start() override {}
   UpdateStats update() override;
+  void save(Archive& ar) const override { core_.save(ar); }
+  void load(const Archive& ar) override { core_.load(ar); }
+  void save_policy(Archive& ar) const override { core_.save_policy(ar); }
+  void load_policy(const Archive& ar) override { core_.load_policy(ar); }
+  bool export_policy(const std::string& path) const override { return core_.export_policy(path); }
 
  private:
+  AcerCore core_;
   double lambda_;  // per-step lambda_d
   int max_len_;
   std::vector<int32_t> lengths_;

@@ -10,22 +10,30 @@ namespace finerl::acer {
 
 struct AcerNConfig {
   CommonConfig common;
-  int64_t n = 8;  // base value; n * d steps at time divisor d
-  static AcerNConfig read(const Config& c);
+  int64_t n = 8;  // n * d steps at time divisor d (base value 8)
+  static AcerNConfig from(const Config& c, const EnvSpec& spec);
 };
 
 Losses acer_n_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                      const torch::Tensor& std, double gamma, double b, double beta);
 
-class AcerNAgent final : public AcerAgentBase {
+class AcerNAgent final : public Agent {
  public:
   AcerNAgent(const AgentContext& ctx, const AcerNConfig& cfg);
+  std::string name() const override { return core_.name; }
+  UpdateSchedule schedule() const override { return core_.schedule(); }
   void act(std::span<const float> obs, bool explore, std::span<float> action) override;
-  void observe(const Transition& t) override { push(t); }
+  void observe(const Transition& t) override { core_.push(t); }
   void on_episode_start() override {}
   UpdateStats update() override;
+  void save(Archive& ar) const override { core_.save(ar); }
+  void load(const Archive& ar) override { core_.load(ar); }
+  void save_policy(Archive& ar) const override { core_.save_policy(ar); }
+  void load_policy(const Archive& ar) override { core_.load_policy(ar); }
+  bool export_policy(const std::string& path) const override { return core_.export_policy(path); }
 
  private:
+  AcerCore core_;
   int n_;
 };
 

@@ -9,15 +9,15 @@ namespace finerl::acer {
 
 struct AceracConfig {
   CommonConfig common;
-  int64_t n = 2;       // base window; n * d at time divisor d
-  double alpha = 0.5;  // base AR(1) coefficient; alpha^(1/d)
+  int64_t n = 2;       // window: n * d at time divisor d (base value 2)
+  double alpha = 0.5;  // AR(1) coefficient per step: alpha^(1/d) of the base value
   // Authors' code (lychanl/acerac; docs/algorithms.md, "Compatibility options"), default off: scale the
   // likelihood and critic terms by 1/L (not the gamma^L grad W term) and average the bound penalty over the
   // window's states.
   bool compat_length_scaling = false;
   // Authors' code: rewards discounted with gamma^(k+1) instead of gamma^k (W ~ gamma W_true).
   bool compat_reward_discount_shift = false;
-  static AceracConfig read(const Config& c);
+  static AceracConfig from(const Config& c, const EnvSpec& spec);
 };
 
 struct AceracParams {
@@ -29,20 +29,23 @@ struct AceracParams {
 Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                      const torch::Tensor& std, const AceracParams& p);
 
-class AceracAgent final : public AcerAgentBase {
+class AceracAgent final : public Agent {
  public:
   AceracAgent(const AgentContext& ctx, const AceracConfig& cfg);
+  std::string name() const override { return core_.name; }
+  UpdateSchedule schedule() const override { return core_.schedule(); }
   void act(std::span<const float> obs, bool explore, std::span<float> action) override;
-  void observe(const Transition& t) override { push(t); }
+  void observe(const Transition& t) override { core_.push(t); }
   void on_episode_start() override { noise_.reset(); }
   UpdateStats update() override;
-  const Ar1Process& noise() const { return noise_; }
-
- protected:
-  void save_extra(Archive& ar) const override { noise_.save(ar, "agent/noise"); }
-  void load_extra(const Archive& ar) override { noise_.load(ar, "agent/noise"); }
+  void save(Archive& ar) const override;
+  void load(const Archive& ar) override;
+  void save_policy(Archive& ar) const override { core_.save_policy(ar); }
+  void load_policy(const Archive& ar) override { core_.load_policy(ar); }
+  bool export_policy(const std::string& path) const override { return core_.export_policy(path); }
 
  private:
+  AcerCore core_;
   int n_;
   AceracParams params_;
   Ar1Process noise_;

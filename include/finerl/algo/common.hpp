@@ -1,9 +1,9 @@
 #pragma once
 // Pieces the ACER-family agents share (docs/algorithms.md): soft truncation, density ratios with a clamped
 // log-ratio, the bound penalty, Gaussian and O(L) AR(1) log-densities in LibTorch, n-step advantages, the
-// window-batch-to-tensor glue, the common config block and a base class holding actor, critic, Adam
-// optimisers, replay buffer and random streams (with their checkpointing), so that each algorithm file only
-// says how it acts and what its losses are.
+// window-batch-to-tensor glue, the common config block and AcerCore, the parts every agent holds as a member
+// (actor, critic, Adam optimisers, replay buffer, random streams, with their checkpointing), so that each
+// algorithm file only says how it acts and what its losses are.
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -26,8 +26,7 @@ namespace finerl::acer {
 // truncation level b, so the clamp changes no truncated ratio but keeps exp finite (and 0 * inf = NaN away).
 inline constexpr double kLogRatioClamp = 20.0;
 
-// ---- math
-// ------------------------------------------------------------------------------------------------------
+// ---- math ------------------------------------------------------------------------------------------------
 
 // psi_b(x) = b tanh(x / b)  (TNNLS eq. 19): soft truncation of density ratios.
 torch::Tensor soft_truncate(const torch::Tensor& x, double b);
@@ -64,8 +63,7 @@ struct Losses {
   torch::Tensor d;              // [B] the (detached) TD estimate multiplying the gradients
 };
 
-// ---- replay glue
-// -----------------------------------------------------------------------------------------------
+// ---- replay glue -----------------------------------------------------------------------------------------
 
 // Views (no copy) of a WindowBatch as tensors; valid while the batch is alive and unchanged.
 struct WindowTensors {
@@ -81,57 +79,43 @@ struct WindowTensors {
 };
 WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int beh_dim);
 
-// ---- config
-// ----------------------------------------------------------------------------------------------------
+// ---- config ------------------------------------------------------------------------------------------------
 
-// Keys "<section>.<name>" every ACER-family agent reads, with base (d = 1) values.
+// Keys "<section>.<name>" every ACER-family agent reads. from() returns the values for the env's time divisor d
+// (docs/algorithms.md, "Time divisor d"): gamma^(1/d), memory, learning start and update interval x d.
 struct CommonConfig {
-  double gamma = 0.99;
-  double std = 0.4;  // fixed exploration std (all action dims)
+  double gamma = 0.99;  // per env step (gamma^(1/d) of the base value)
+  double std = 0.4;     // fixed exploration std (all action dims)
   double actor_lr = 1e-5, critic_lr = 1e-4;
   double b = 2.0;     // truncation level
   double beta = 0.1;  // bound penalty
   double adam_eps = 1e-7;
-  int64_t memory_size = 1'000'000;
-  int64_t learning_starts = 10'000;
+  int64_t memory_size = 1'000'000;   // x d
+  int64_t learning_starts = 10'000;  // x d
   int64_t batch_size = 256;
-  int64_t update_every = 1;
+  int64_t update_every = 1;  // x d
   std::vector<int64_t> actor_hidden = {256, 256}, critic_hidden = {256, 256};
   std::string activation = "tanh", init = "normc";
-  // Reads every key (defaults = the values in `def`), validating ranges.
-  static CommonConfig read(const Config& c, const std::string& section, const CommonConfig& def);
+  // Reads every key (base defaults = the values in `def`), validating ranges, and scales them for spec's d.
+  static CommonConfig from(const Config& c, const std::string& section, const CommonConfig& def,
+                           const EnvSpec& spec);
 };
 
-// ---- base agent
-// ------------------------------------------------------------------------------------------------
+// ---- shared agent parts ----------------------------------------------------------------------------------
 
-// Actor A(s; theta) (linear head = Gaussian mean), critic V(s) or W(u, s) (input [s, u]), Adam each, replay
-// buffer, random streams, counters; whole-state save/load. Derived classes implement
-// act/observe/on_episode_start/update and add their own exploration state through save_extra/load_extra.
-class AcerAgentBase : public Agent {
- public:
-  AcerAgentBase(const AgentContext& ctx, std::string section, const CommonConfig& cfg,
-                int critic_extra_inputs, int behaviour_dim);
-  std::string name() const override { return section_; }
-  UpdateSchedule schedule() const override;
-  void save(Archive& ar) const override;
-  void load(const Archive& ar) override;
-  void save_policy(Archive& ar) const override;
-  void load_policy(const Archive& ar) override;
-  bool export_policy(const std::string& path) const override;
+// What every ACER-family agent owns besides its exploration process: actor A(s; theta) (linear head = Gaussian
+// mean), critic V(s) or W(u, s) (input [s, u]), an Adam each, the replay buffer, random streams, counters,
+// and the steps the agents share. Each agent holds one as a member (composition, as the baselines do) and says
+// only how it acts and what its losses are.
+struct AcerCore {
+  AcerCore(const AgentContext& ctx, std::string name, const CommonConfig& cfg, int critic_extra_inputs,
+           int behaviour_dim);
 
-  // For tests: the networks and the buffer.
-  nn::Mlp& actor() { return actor_; }
-  nn::Mlp& critic() { return critic_; }
-  const ReplayBuffer& replay() const { return *replay_; }
-  int64_t env_steps() const { return env_steps_; }
-
- protected:
-  virtual void save_extra(Archive&) const {}
-  virtual void load_extra(const Archive&) {}
+  // Learning start, one update every update_every env steps (both already x d).
+  UpdateSchedule schedule() const;
   // A(s) for one observation (batch 1, InferenceMode) into `out` (act_dim floats).
   void actor_mean(std::span<const float> obs, std::span<float> out);
-  // a = mean_buf_ + std * eps (eps ~ N(0, I) from the exploration stream) into `action`; returns ln N(a;
+  // a = mean_buf + std * eps (eps ~ N(0, I) from the exploration stream) into `action`; returns ln N(a;
   // mean, std^2).
   double sample_gaussian(double std, std::span<float> action);
   // act() of the agents with white Gaussian behaviour (ACER, ACER-n): a ~ N(A(s), sigma^2 I) with behaviour
@@ -142,9 +126,9 @@ class AcerAgentBase : public Agent {
   void act_ar1(std::span<const float> obs, bool explore, std::span<float> action, Ar1Process& noise,
                std::span<float> xi);
   // `batch_size` windows of up to n steps (cut at episode ends and the write pointer) as tensors viewing
-  // window_; `flagged_starts`: starts only at flagged steps (SusACER's decision steps).
-  WindowTensors sample_windows(int n, int behaviour_dim, bool flagged_starts = false);
-  // Pushes the transition with the behaviour data in `behaviour_` and the given flag; counts env steps.
+  // window; `flagged_starts`: starts only at flagged steps (SusACER's decision steps).
+  WindowTensors sample_windows(int n, bool flagged_starts = false);
+  // Pushes the transition with the behaviour data in `behaviour` and the given flag; counts env steps.
   void push(const Transition& t, bool flagged = true);
   // One optimiser step for each network from one forward pass: the actor loss gets gradients for theta only,
   // the critic loss for nu only (a critic path inside the actor loss, e.g. ACERAC's grad_theta W term, leaves
@@ -154,21 +138,26 @@ class AcerAgentBase : public Agent {
   // update.
   void finish_stats(UpdateStats& s, const Losses& l);
 
-  const EnvSpec spec_;
-  const std::string section_;
-  const CommonConfig cfg_;
-  const TimeScaling ts_;
-  const int obs_dim_, act_dim_;
-  const double gamma_;  // gamma^(1/d)
-  nn::Mlp actor_{nullptr}, critic_{nullptr};
-  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_;
-  std::unique_ptr<ReplayBuffer> replay_;
-  WindowBatch window_;
-  Rng explore_rng_, replay_rng_;
-  torch::Tensor std_t_;           // [act] exploration std as a tensor
-  std::vector<float> behaviour_;  // behaviour data of the last act(explore=true), pushed by observe()
-  std::vector<float> mean_buf_;   // scratch for actor_mean
-  int64_t env_steps_ = 0, updates_ = 0;
+  // Checkpoint of everything above under agent/ (docs/algorithms.md, "Checkpoints"); the agent adds its
+  // exploration state. Policy files hold the actor only.
+  void save(Archive& ar) const;
+  void load(const Archive& ar);
+  void save_policy(Archive& ar) const;
+  void load_policy(const Archive& ar);
+  bool export_policy(const std::string& path) const;
+
+  const std::string name;  // registry name, also the config section
+  const CommonConfig cfg;
+  const int obs_dim, act_dim, behaviour_dim;
+  nn::Mlp actor{nullptr}, critic{nullptr};
+  std::unique_ptr<torch::optim::Adam> actor_opt, critic_opt;
+  std::unique_ptr<ReplayBuffer> replay;
+  WindowBatch window;
+  Rng explore_rng, replay_rng;
+  torch::Tensor std_t;           // [act] exploration std as a tensor
+  std::vector<float> behaviour;  // behaviour data of the last act(explore=true), pushed by observe()
+  std::vector<float> mean_buf;   // scratch for actor_mean
+  int64_t env_steps = 0, updates = 0;
 };
 
 // Re-initialises an MLP's Linear layers from `gen` (normc or torch's default U(-1/sqrt(in), 1/sqrt(in))), so

@@ -10,15 +10,15 @@ namespace finerl::acer {
 
 struct SusacerConfig {
   CommonConfig common;
-  int64_t n = 8;     // base trajectory length = L_max; n * d at time divisor d
-  double e0 = 4.0;   // E_0
-  double t_e = 1e5;  // T_E in base env steps (x d)
+  int64_t n = 8;     // trajectory length = L_max: n * d at time divisor d (base value 8)
+  double e0 = 4.0;   // E_0 (not scaled)
+  double t_e = 1e5;  // T_E in env steps: x d of the base value
   // Authors' code (lychanl/acer-release, tag SusACER; docs/algorithms.md, "Compatibility options"), default
   // off: keep the behaviour std at sigma (their 1/sqrt(E_t) scaling is dead code).
   bool compat_constant_std = false;
   // Authors' pre-2023 code: multiply IS^m by K/N, the fraction of decision steps in the buffer.
   bool compat_decision_fraction = false;
-  static SusacerConfig read(const Config& c);
+  static SusacerConfig from(const Config& c, const EnvSpec& spec);
 };
 
 // Behaviour fields stored per step.
@@ -34,21 +34,26 @@ struct SusacerParams {
 Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                       const torch::Tensor& std, const SusacerParams& p);
 
-class SusacerAgent final : public AcerAgentBase {
+class SusacerAgent final : public Agent {
  public:
   SusacerAgent(const AgentContext& ctx, const SusacerConfig& cfg);
+  std::string name() const override { return core_.name; }
+  UpdateSchedule schedule() const override { return core_.schedule(); }
   void act(std::span<const float> obs, bool explore, std::span<float> action) override;
   void observe(const Transition& t) override;
   void on_episode_start() override { sustain_.reset(); }
   UpdateStats update() override;
-  double expected_duration() const { return sustain_.schedule().expected_duration(env_steps_); }
+  void save(Archive& ar) const override;
+  void load(const Archive& ar) override;
+  void save_policy(Archive& ar) const override { core_.save_policy(ar); }
+  void load_policy(const Archive& ar) override { core_.load_policy(ar); }
+  bool export_policy(const std::string& path) const override { return core_.export_policy(path); }
+
+  double expected_duration() const { return sustain_.schedule().expected_duration(core_.env_steps); }
   double behaviour_std() const;  // sigma / sqrt(E_t) (or sigma with compat_constant_std)
 
- protected:
-  void save_extra(Archive& ar) const override;
-  void load_extra(const Archive& ar) override;
-
  private:
+  AcerCore core_;
   int n_;
   bool constant_std_, decision_fraction_;
   SustainProcess sustain_;
