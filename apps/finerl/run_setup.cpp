@@ -5,6 +5,7 @@
 #include "finerl/algo/presets.hpp"
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/env/registry.hpp"
 #include "finerl/nn/threads.hpp"
 #include "finerl/train/run_identity.hpp"
 
@@ -12,11 +13,10 @@ namespace finerl::cli {
 
 RunParts build_run(Config& cfg) {
   RunParts p;
-  std::vector<std::string> algos;
-  for (const auto& a : list_agents()) algos.push_back(a.name);
   p.preset = cfg.get_string("run.preset", "");
   p.env_name = cfg.get_string("run.env", "Pendulum");
-  p.time_divisor = static_cast<int>(cfg.get_int("env.time_divisor", 1, Range::closed(1, 1000)));
+  const EnvOptions eo = env_options_from_config(cfg);  // the library's reader: every env.* key, one range
+  p.time_divisor = eo.time_divisor;
   if (!p.preset.empty()) {
     const Config preset = preset_config(p.preset, p.env_name, p.time_divisor);  // UsageError if unknown
     cfg.merge_defaults(preset);
@@ -24,11 +24,7 @@ RunParts build_run(Config& cfg) {
   if (!cfg.has("run.algo"))
     throw UsageError("no algorithm: pass --algo (finerl list algos) or set run.algo in the --config file");
   p.algo = cfg.get_string("run.algo", "");
-  if (std::find(algos.begin(), algos.end(), p.algo) == algos.end()) {
-    std::string known;
-    for (const auto& a : algos) known += (known.empty() ? "" : ", ") + a;
-    throw UsageError("unknown algorithm '" + p.algo + "'; known algorithms: " + known);
-  }
+  find_agent(p.algo);  // UsageError naming the known algorithms, before any env is built
   if (!p.preset.empty()) {
     for (const auto& info : list_presets())
       if (info.name == p.preset && info.algo != p.algo)
@@ -38,9 +34,6 @@ RunParts build_run(Config& cfg) {
   p.seed = static_cast<uint64_t>(cfg.get_int("run.seed", 0, Range::closed(0, 9.0e15)));
   p.threads = static_cast<int>(cfg.get_int("run.threads", 0, Range::closed(0, 1024)));
   nn::configure_threads(p.threads);
-  EnvOptions eo;
-  eo.time_divisor = p.time_divisor;
-  eo.max_episode_steps = static_cast<int>(cfg.get_int("env.max_episode_steps", -1, Range::at_least(-1)));
   p.env = make_env(p.env_name, eo);
   p.eval_env = make_env(p.env_name, eo);
   p.agent = make_agent(p.algo, AgentContext{p.env->spec(), cfg, p.seed});

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "finerl/core/error.hpp"
+#include "finerl/env/registry.hpp"
 
 namespace finerl {
 namespace detail {
@@ -79,10 +80,14 @@ void apply_section(const Config& tree, const std::string& prefix, Config& out) {
   }
 }
 
-std::string canonical_env(std::string env) {
-  if (env.size() > 3 && env.compare(env.size() - 3, 3, "-v4") == 0) env.resize(env.size() - 3);
-  if (env == "Walker2D") env = "Walker2d";
-  return env;
+// The registry's canonical name of `env` ("Hopper-v4", "hopper" -> "Hopper"), so presets know every alias the
+// env registry knows. An unknown name is kept: it matches no by_env section, and make_env reports it.
+std::string canonical_env(const std::string& env) {
+  try {
+    return find_env(env).name;
+  } catch (const UsageError&) {
+    return env;
+  }
 }
 
 }  // namespace

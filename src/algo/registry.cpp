@@ -13,13 +13,22 @@ std::vector<AgentFactoryEntry> list_agents() {
   return all;
 }
 
-std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& ctx) {
-  const auto all = list_agents();
-  for (const auto& e : all)
-    if (e.name == name) return e.make(ctx);
+AgentFactoryEntry find_agent(const std::string& name) {
+  auto all = list_agents();
+  std::vector<std::string> names;
+  for (auto& e : all) {
+    if (e.name == name) return std::move(e);
+    names.push_back(e.name);
+  }
   std::string known;
-  for (const auto& e : all) known += (known.empty() ? "" : ", ") + e.name;
-  throw UsageError("unknown algorithm '" + name + "'; known algorithms: " + known);
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  const auto hint = did_you_mean(name, names);
+  throw UsageError("unknown algorithm '" + name + "'" + (hint ? " (did you mean '" + *hint + "'?)" : "") +
+                   "; known algorithms: " + known);
+}
+
+std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& ctx) {
+  return find_agent(name).make(ctx);
 }
 
 }  // namespace finerl

@@ -122,6 +122,14 @@ cp "$T/div2/checkpoints/latest.ckpt" "$T/forced/checkpoints/latest.ckpt"
 sed -i 's/steps: 200/steps: 400/' "$T/forced/config.yaml"
 expect 1 "time divisor is '2' in the checkpoint, '1' in this run" -- "$FINERL" train --resume "$T/forced"
 expect 1 "time divisor is '2' in the checkpoint, '1' in this run" -- "$FINERL" eval --run "$T/forced" --checkpoint latest
+# The CLI reads env keys with the library's reader (env.rescale_actions is a key; d up to the library's limit),
+# and presets resolve env aliases through the env registry (hopper-v4 gets the Hopper section).
+"$FINERL" train --algo random --set env.rescale_actions=false --time-divisor 2000 --steps 10 --out "$T/envkeys" $Q \
+  2>/dev/null && echo "ok: env.rescale_actions and d = 2000 accepted" || { echo "FAIL: library env keys refused"; fail=1; }
+"$FINERL" train --algo sac --preset sac/iconip2020 --env hopper-v4 --steps 1 --out "$T/alias" $Q 2>/dev/null &&
+  grep -q "reward_scale: 30" "$T/alias/config.yaml" && echo "ok: preset by_env section found through an env alias" ||
+  { echo "FAIL: preset by_env section not applied for hopper-v4"; fail=1; }
+
 # A diverging run stops at once: exit 1, the step and the losses in the message, status.json says failed.
 expect 1 "training diverged at env step" -- "$FINERL" train --algo sac --env Pendulum --steps 3000 --threads 1 \
   --set sac.actor_lr=1e6 --out "$T/nan" $Q

@@ -30,6 +30,8 @@ struct AgentFactoryEntry {
 };
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& ctx);
+// The entry named `name`; UsageError listing the known names (with a did-you-mean hint) if there is none.
+AgentFactoryEntry find_agent(const std::string& name);
 std::vector<AgentFactoryEntry> list_agents();
 
 // Entries each agent family contributes (src/algo/*_registry.cpp).
