@@ -3,15 +3,16 @@
 finerl_library(finerl_agent_reference ALIAS agent_reference
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/random_agent.cpp DEPS finerl_core finerl_env)
 
-file(GLOB FINERL_ACER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acer*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/susacer*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/presets*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/common*.cpp)
-file(GLOB FINERL_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sac*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/td3*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ppo*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cdau*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/baseline*.cpp)
-finerl_library(finerl_algo_acer ALIAS algo_acer SOURCES ${FINERL_ACER_SOURCES}
+# Explicit source lists (no GLOB): a new agent adds its .cpp here and one line in its family's registry file
+# (acer/acer_registry.cpp or baselines/baseline_registry.cpp). Headers are in include/finerl/algo/.
+set(D ${CMAKE_CURRENT_SOURCE_DIR})
+finerl_library(finerl_algo_acer ALIAS algo_acer
+  SOURCES ${D}/acer/common.cpp ${D}/acer/acer.cpp ${D}/acer/acer_n.cpp ${D}/acer/acerac.cpp
+          ${D}/acer/acerac2020.cpp ${D}/acer/susacer.cpp ${D}/acer/acer_registry.cpp ${D}/presets.cpp
   DEPS finerl_nn finerl_replay finerl_explore finerl_env)
-finerl_library(finerl_algo_baselines ALIAS algo_baselines SOURCES ${FINERL_BASELINE_SOURCES}
+finerl_library(finerl_algo_baselines ALIAS algo_baselines
+  SOURCES ${D}/baselines/baseline_common.cpp ${D}/baselines/sac.cpp ${D}/baselines/td3.cpp
+          ${D}/baselines/ppo.cpp ${D}/baselines/cdau.cpp ${D}/baselines/baseline_registry.cpp
   DEPS finerl_nn finerl_replay finerl_explore finerl_env)
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp
   DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines)
