@@ -1,7 +1,11 @@
 # Env layer: API, wrappers, registry, classic control, MuJoCo tasks (embedded MJCF) and offscreen rendering.
-file(GLOB FINERL_ENV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/classic/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/*.cpp)
-finerl_library(finerl_env ALIAS env SOURCES ${FINERL_ENV_SOURCES} DEPS finerl_core mujoco::mujoco)
+finerl_library(finerl_env ALIAS env SOURCES
+    registry.cpp video.cpp wrappers.cpp
+    classic/pendulum.cpp classic/tasks.cpp
+    goal/drawbridge.cpp goal/flat_goal_env.cpp goal/goal_task.cpp goal/tasks.cpp
+    mujoco/ant.cpp mujoco/half_cheetah.cpp mujoco/hopper.cpp mujoco/models.cpp mujoco/mujoco_env.cpp
+    mujoco/planar_walker.cpp mujoco/render.cpp mujoco/tasks.cpp mujoco/walker2d.cpp
+  DEPS finerl_core mujoco::mujoco)
 
 # Offscreen rendering (MuJoCo resolves GL at run time; we create the OSMesa context) and PNG compression. Linked by
 # absolute path so that find_package(finerl) consumers need no extra imported targets.

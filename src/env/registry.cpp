@@ -8,6 +8,7 @@
 #include "finerl/core/error.hpp"
 #include "finerl/core/text.hpp"
 #include "finerl/env/classic/tasks.hpp"
+#include "finerl/env/goal/tasks.hpp"
 #include "finerl/env/wrappers.hpp"
 
 namespace finerl {
@@ -18,6 +19,7 @@ constexpr int kMaxTimeDivisor = 1'000'000;  // keeps base limit x d far inside i
 std::vector<EnvFactoryEntry> build_registry() {
   std::vector<EnvFactoryEntry> all = classic_tasks();
   for (auto& e : mujoco_tasks()) all.push_back(std::move(e));
+  for (auto& e : goal_tasks()) all.push_back(std::move(e));
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& e : all)  // `finerl list envs` prints one line per env
     if (e.description.empty() || e.description.find('\n') != std::string::npos)

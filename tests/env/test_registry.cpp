@@ -21,7 +21,7 @@ TEST(Registry, ListsSortedCanonicalNames) {
 // `finerl list envs` prints each description on one line; the spec it ends with matches the env at d = 1.
 TEST(Registry, EveryEnvHasAOneLineDescriptionWithItsSpec) {
   const std::regex spec_re(
-      R"(; obs (\d+), act (\d+), dt ([0-9.]+) s, (\d+) steps \(Gymnasium ([A-Za-z0-9]+-v\d)\)$)");
+      R"(; obs (\d+), act (\d+), dt ([0-9.]+) s, (\d+) steps \((Gymnasium|ASRD) ([A-Za-z0-9]+-v\d)\)$)");
   ASSERT_EQ(env_registry().size(), list_envs().size());
   for (const auto& e : env_registry()) {
     SCOPED_TRACE(e.name);
@@ -36,7 +36,7 @@ TEST(Registry, EveryEnvHasAOneLineDescriptionWithItsSpec) {
     EXPECT_EQ(std::stoul(m[2]), s.action.dim());
     EXPECT_DOUBLE_EQ(std::stod(m[3]), s.dt);
     EXPECT_EQ(std::stoi(m[4]), s.max_episode_steps);
-    EXPECT_NE(std::find(e.aliases.begin(), e.aliases.end(), m[5].str()), e.aliases.end()) << m[5];
+    EXPECT_NE(std::find(e.aliases.begin(), e.aliases.end(), m[6].str()), e.aliases.end()) << m[6];
   }
 }
 
