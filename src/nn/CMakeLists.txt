@@ -1,3 +1,6 @@
-# The only layer (with algo/) that includes LibTorch.
-file(GLOB FINERL_NN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-finerl_library(finerl_nn ALIAS nn SOURCES ${FINERL_NN_SOURCES} DEPS finerl_core ${TORCH_LIBRARIES})
+# The only layer (with algo/) that includes LibTorch. Explicit source list (no GLOB).
+set(D ${CMAKE_CURRENT_SOURCE_DIR})
+finerl_library(finerl_nn ALIAS nn
+  SOURCES ${D}/allocator.cpp ${D}/cpu_kernels.cpp ${D}/distributions.cpp ${D}/io.cpp ${D}/mlp.cpp ${D}/optim.cpp
+          ${D}/threads.cpp
+  DEPS finerl_core ${TORCH_LIBRARIES})

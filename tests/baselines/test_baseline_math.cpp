@@ -163,19 +163,25 @@ TEST(Init, DeterministicFromAgentGenerator) {
   s.init = nn::Init::TorchDefault;
   at::Generator g1 = nn::make_generator(11), g2 = nn::make_generator(11);
   torch::manual_seed(1);
-  auto m1 = baseline::make_mlp(s, g1);
+  auto m1 = nn::Mlp(s, g1);
   torch::manual_seed(2);  // the global generator must not matter
-  auto m2 = baseline::make_mlp(s, g2);
+  auto m2 = nn::Mlp(s, g2);
   const auto p1 = m1->parameters(), p2 = m2->parameters();
   for (size_t i = 0; i < p1.size(); ++i) EXPECT_TRUE(torch::equal(p1[i], p2[i]));
   // Torch-default bound 1/sqrt(in); normc rows have norm = gain.
   EXPECT_LE(p1[0].abs().max().item<double>(), 0.5 + 1e-7);
   s.init = nn::Init::Normc;
   s.head_gain = 0.01;
-  auto m3 = baseline::make_mlp(s, g1);
+  auto m3 = nn::Mlp(s, g1);
   const auto p3 = m3->parameters();
   EXPECT_NEAR(p3[0].pow(2).sum(1).sqrt().mean().item<double>(), 1.0, 1e-5);
   EXPECT_NEAR(p3[2].pow(2).sum(1).sqrt().mean().item<double>(), 0.01, 1e-7);
+  // Building a network leaves torch's global random stream where it was.
+  torch::manual_seed(3);
+  const auto want = torch::rand({4});
+  torch::manual_seed(3);
+  nn::Mlp m4(s, g1);
+  EXPECT_TRUE(torch::equal(torch::rand({4}), want));
 }
 
 TEST(RunningMeanStd, MatchesBatchStatistics) {

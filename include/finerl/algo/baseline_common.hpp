@@ -1,14 +1,10 @@
 #pragma once
-// Pieces the baselines (SAC, TD3, PPO, CDAU) share, written once:
-//  * deterministic (re-)initialisation of an nn::Mlp from an agent-owned generator (the Mlp constructor draws
-//  from
-//    torch's global generator, which agents must not depend on);
-//  * diagonal Gaussian and tanh-squashed Gaussian log-densities and the reparameterised tanh-Gaussian sample;
+// Pieces the baselines (SAC, TD3, PPO, CDAU) share, written once (networks are built with the seeded
+// nn::Mlp(spec, gen) constructor, the Gaussian densities are in nn/distributions.hpp):
 //  * a twin Q critic (two MLPs on [s, a]) with an optional LogSigmoid "negative" head (Q <= 0, for
-//  goal-conditioned
-//    HRL with rewards in {-1, 0});
+//    goal-conditioned HRL with rewards in {-1, 0});
 //  * a batch-1 acting buffer (preallocated input tensor, copy in / copy out) and views of replay batches as
-//  tensors;
+//    tensors;
 //  * the checkpoint of an off-policy agent's mutable state (one key layout for SAC, TD3 and CDAU).
 #include <torch/torch.h>
 
@@ -22,39 +18,21 @@
 #include "finerl/core/archive.hpp"
 #include "finerl/core/config.hpp"
 #include "finerl/core/rng.hpp"
+#include "finerl/nn/distributions.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/replay/replay_buffer.hpp"
 
 namespace finerl::baseline {
 
-// Re-draws every Linear layer of `m` from `gen`, following the spec's init rule: TorchDefault = LibTorch's
-// Kaiming-uniform(a = sqrt 5) weights and U(-1/sqrt(in), 1/sqrt(in)) biases; Normc = unit-norm rows x gain
-// (head_gain on the last layer), zero biases. LayerNorm parameters keep their (deterministic) 1 / 0.
-void reinit_mlp(nn::Mlp& m, at::Generator& gen);
-nn::Mlp make_mlp(const nn::MlpSpec& spec, at::Generator& gen);
-
-constexpr double kLog2Pi = 1.8378770664093453;
-
-// sum_i ln N(x_i; mean_i, exp(log_std_i)^2) over the last dimension.
-torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mean,
-                                const torch::Tensor& log_std);
-// Entropy of the diagonal Gaussian, summed over the last dimension: sum_i (log_std_i + 0.5 ln(2 pi e)).
-torch::Tensor gaussian_entropy(const torch::Tensor& log_std);
-// ln(1 - tanh(u)^2) = 2 (ln 2 - u - softplus(-2u)), stable for large |u|.
-torch::Tensor log1m_tanh_sq(const torch::Tensor& u);
-// Density of a = tanh(u), u ~ N(mean, std^2): ln pi(a) = sum_i [ln N(u_i) - ln(1 - tanh(u_i)^2)]  (SAC paper,
-// eq. 21).
-torch::Tensor tanh_gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mean,
-                                     const torch::Tensor& log_std);
-
-struct TanhGaussianSample {
-  torch::Tensor action;    // tanh(u), in (-1, 1)
-  torch::Tensor log_prob;  // [B]
-  torch::Tensor pre_tanh;  // u
-};
-// Reparameterised: u = mean + std * eps, eps ~ N(0, I) from `gen` (gradients flow into mean and log_std).
-TanhGaussianSample tanh_gaussian_sample(const torch::Tensor& mean, const torch::Tensor& log_std,
-                                        at::Generator& gen);
+// The Gaussian densities and the tanh-Gaussian sample live in nn/distributions.hpp (shared with the ACER
+// family); these names keep working.
+using nn::gaussian_entropy;
+using nn::gaussian_log_prob;
+using nn::kLog2Pi;
+using nn::log1m_tanh_sq;
+using nn::tanh_gaussian_log_prob;
+using nn::tanh_gaussian_sample;
+using nn::TanhGaussianSample;
 
 // Two independent Q(s, a) MLPs on [s, a] (clipped double Q: Fujimoto et al. 2018).
 struct TwinQSpec {

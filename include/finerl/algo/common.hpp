@@ -17,6 +17,7 @@
 #include "finerl/core/rng.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/explore/ar1.hpp"
+#include "finerl/nn/distributions.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/replay/replay_buffer.hpp"
 
@@ -35,9 +36,8 @@ torch::Tensor ratio_from_log(const torch::Tensor& log_ratio);
 // L(s, theta) = beta sum_i max(0, |A_i(s)| - 1)^2 over the last dim (the L of TNNLS Algorithm 1, in the
 // form of the authors' code, lychanl/acerac): [..., dim] -> [...].
 torch::Tensor bound_penalty(const torch::Tensor& mean, double beta);
-// ln N(x; mean, diag(std^2)) summed over the last dim; std broadcasts (e.g. [dim]).
-torch::Tensor gaussian_log_density(const torch::Tensor& x, const torch::Tensor& mean,
-                                   const torch::Tensor& std);
+// ln N(x; mean, diag(std^2)) summed over the last dim (nn/distributions.hpp, shared with the baselines).
+using nn::gaussian_log_density;
 // Per-step terms of the factorised AR(1) sequence log-density (docs/algorithms.md, "Formulas", AR(1) noise):
 // xi [B, L, dim], prev [B, dim] (xi_{j-1}), has_prev [B] in {0, 1}, std [dim]. Returns [B, L] with
 //   term_k = ln N(xi_k; alpha xi_{k-1}, (1 - alpha^2) C)  (xi_{-1} = prev),  term_0 = ln N(xi_0; 0, C) if
@@ -159,9 +159,5 @@ struct AcerCore {
   std::vector<float> mean_buf;   // scratch for actor_mean
   int64_t env_steps = 0, updates = 0;
 };
-
-// Re-initialises an MLP's Linear layers from `gen` (normc or torch's default U(-1/sqrt(in), 1/sqrt(in))), so
-// the initial weights follow the run seed and never the global torch generator.
-void init_mlp(nn::MlpImpl& mlp, nn::Init init, double head_gain, at::Generator& gen);
 
 }  // namespace finerl::acer

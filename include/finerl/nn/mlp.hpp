@@ -30,8 +30,10 @@ struct MlpSpec {
 
 class MlpImpl : public torch::nn::Module {
  public:
-  // With `gen`, every initial weight is drawn from that generator (reproducible from the agent's seed, and
-  // torch's global generator is never touched); without it, from torch's global generator.
+  // With `gen`, every initial weight is drawn from that generator, layer by layer (weights, then biases), and
+  // torch's global generator is left where it was: every agent builds its networks this way, from its own
+  // generator seeded from the run seed (docs/architecture.md, "Random streams by name"). Without it (tests
+  // only), from torch's global generator.
   explicit MlpImpl(const MlpSpec& spec, std::optional<at::Generator> gen = std::nullopt);
   torch::Tensor forward(torch::Tensor x);
   const MlpSpec& spec() const { return spec_; }

@@ -11,7 +11,7 @@
 namespace finerl::acer {
 
 namespace {
-constexpr double kLog2Pi = 1.8378770664093453;
+using nn::kLog2Pi;
 torch::Tensor view(const std::vector<float>& v, std::vector<int64_t> shape) {
   // The buffer is only read through these views; from_blob needs a non-const pointer.
   return torch::from_blob(const_cast<float*>(v.data()), shape, torch::kFloat32);
@@ -30,13 +30,6 @@ torch::Tensor ratio_from_log(const torch::Tensor& log_ratio) {
 
 torch::Tensor bound_penalty(const torch::Tensor& mean, double beta) {
   return beta * torch::relu(mean.abs() - 1.0).pow(2).sum(-1);
-}
-
-torch::Tensor gaussian_log_density(const torch::Tensor& x, const torch::Tensor& mean,
-                                   const torch::Tensor& std) {
-  const auto z = (x - mean) / std;
-  const double d = static_cast<double>(x.size(-1));
-  return -0.5 * z.pow(2).sum(-1) - torch::log(std).expand_as(z).sum(-1) - 0.5 * d * kLog2Pi;
 }
 
 torch::Tensor ar1_step_log_density(const torch::Tensor& xi, const torch::Tensor& prev,
@@ -118,32 +111,6 @@ CommonConfig CommonConfig::from(const Config& c, const std::string& s, const Com
   };
 }
 
-// ---- init
-
-void init_mlp(nn::MlpImpl& mlp, nn::Init init, double head_gain, at::Generator& gen) {
-  torch::NoGradGuard no_grad;
-  std::vector<torch::nn::LinearImpl*> lins;
-  for (const auto& child : mlp.children())
-    if (auto* lin = dynamic_cast<torch::nn::LinearImpl*>(child.get())) lins.push_back(lin);
-  for (size_t i = 0; i < lins.size(); ++i) {
-    auto& w = lins[i]->weight;
-    const double in = static_cast<double>(w.size(1));
-    if (init == nn::Init::Normc) {
-      // OpenAI baselines' normc: every output unit's incoming weights have unit L2 norm (times the gain).
-      auto r = torch::randn(w.sizes(), gen, w.options());
-      const double gain = i + 1 == lins.size() ? head_gain : 1.0;
-      w.copy_(r * (gain / r.pow(2).sum(1, true).sqrt()));
-      lins[i]->bias.zero_();
-    } else {
-      // torch's Linear default: kaiming_uniform(a = sqrt(5)) = U(-1/sqrt(in), 1/sqrt(in)), same bound for
-      // bias.
-      const double bound = 1.0 / std::sqrt(in);
-      w.uniform_(-bound, bound, gen);
-      lins[i]->bias.uniform_(-bound, bound, gen);
-    }
-  }
-}
-
 // ---- shared agent parts
 
 AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfig& cfg_,
@@ -156,10 +123,9 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
   const auto act = nn::parse_activation(cfg.activation);
   const auto init = nn::parse_init(cfg.init);
   auto gen = nn::make_generator(Rng::derive(ctx.seed, name + "/init").next_u64());
-  actor = nn::Mlp(nn::MlpSpec{obs_dim, cfg.actor_hidden, act_dim, act, init});
-  critic = nn::Mlp(nn::MlpSpec{obs_dim + critic_extra_inputs, cfg.critic_hidden, 1, act, init});
-  init_mlp(*actor, init, 1.0, gen);
-  init_mlp(*critic, init, 1.0, gen);
+  // Both networks drawn from the agent's own generator, actor first (nn/mlp.hpp).
+  actor = nn::Mlp(nn::MlpSpec{obs_dim, cfg.actor_hidden, act_dim, act, init}, gen);
+  critic = nn::Mlp(nn::MlpSpec{obs_dim + critic_extra_inputs, cfg.critic_hidden, 1, act, init}, gen);
   actor_opt = nn::make_adam(actor->parameters(), {cfg.actor_lr, 0.9, 0.999, cfg.adam_eps});
   critic_opt = nn::make_adam(critic->parameters(), {cfg.critic_lr, 0.9, 0.999, cfg.adam_eps});
   replay = std::make_unique<ReplayBuffer>(ReplaySpec{cfg.memory_size, obs_dim, act_dim, behaviour_dim});

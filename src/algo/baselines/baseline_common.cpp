@@ -8,65 +8,6 @@
 
 namespace finerl::baseline {
 
-void reinit_mlp(nn::Mlp& m, at::Generator& gen) {
-  torch::NoGradGuard no_grad;
-  std::vector<torch::nn::LinearImpl*> linears;
-  for (const auto& mod : m->modules(/*include_self=*/false))
-    if (auto* lin = mod->as<torch::nn::LinearImpl>()) linears.push_back(lin);
-  const auto& spec = m->spec();
-  for (size_t i = 0; i < linears.size(); ++i) {
-    auto& w = linears[i]->weight;
-    auto& b = linears[i]->bias;
-    const double fan_in = static_cast<double>(w.size(1));
-    if (spec.init == nn::Init::TorchDefault) {
-      const double bound =
-          1.0 / std::sqrt(fan_in);  // kaiming_uniform(a = sqrt 5) and the bias rule of Linear
-      w.uniform_(-bound, bound, gen);
-      if (b.defined()) b.uniform_(-bound, bound, gen);
-    } else {
-      const double gain = i + 1 == linears.size() ? spec.head_gain : 1.0;
-      w.normal_(0.0, 1.0, gen);
-      w.mul_(gain / w.pow(2).sum(1, /*keepdim=*/true).sqrt());
-      if (b.defined()) b.zero_();
-    }
-  }
-}
-
-nn::Mlp make_mlp(const nn::MlpSpec& spec, at::Generator& gen) {
-  nn::Mlp m(spec);
-  reinit_mlp(m, gen);
-  return m;
-}
-
-torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mean,
-                                const torch::Tensor& log_std) {
-  const auto z = (x - mean) * torch::exp(-log_std);
-  return (-0.5 * z.pow(2) - log_std - 0.5 * kLog2Pi).sum(-1);
-}
-
-torch::Tensor gaussian_entropy(const torch::Tensor& log_std) {
-  return (log_std + 0.5 * (kLog2Pi + 1.0)).sum(-1);
-}
-
-torch::Tensor log1m_tanh_sq(const torch::Tensor& u) {
-  return 2.0 * (std::log(2.0) - u - torch::nn::functional::softplus(-2.0 * u));
-}
-
-torch::Tensor tanh_gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mean,
-                                     const torch::Tensor& log_std) {
-  return gaussian_log_prob(u, mean, log_std) - log1m_tanh_sq(u).sum(-1);
-}
-
-TanhGaussianSample tanh_gaussian_sample(const torch::Tensor& mean, const torch::Tensor& log_std,
-                                        at::Generator& gen) {
-  const auto eps = at::normal(0.0, 1.0, mean.sizes(), gen, mean.options());
-  TanhGaussianSample s;
-  s.pre_tanh = mean + torch::exp(log_std) * eps;
-  s.action = torch::tanh(s.pre_tanh);
-  s.log_prob = tanh_gaussian_log_prob(s.pre_tanh, mean, log_std);
-  return s;
-}
-
 TwinQImpl::TwinQImpl(const TwinQSpec& spec, at::Generator& gen) : spec_(spec) {
   nn::MlpSpec m;
   m.in = spec.obs_dim + spec.act_dim;
@@ -74,8 +15,8 @@ TwinQImpl::TwinQImpl(const TwinQSpec& spec, at::Generator& gen) : spec_(spec) {
   m.out = 1;
   m.activation = spec.activation;
   m.init = spec.init;
-  q1_ = register_module("q1", make_mlp(m, gen));
-  q2_ = register_module("q2", make_mlp(m, gen));
+  q1_ = register_module("q1", nn::Mlp(m, gen));
+  q2_ = register_module("q2", nn::Mlp(m, gen));
 }
 
 torch::Tensor TwinQImpl::head(const torch::Tensor& x) const {

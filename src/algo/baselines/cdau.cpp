@@ -72,14 +72,14 @@ CdauAgent::CdauAgent(const EnvSpec& spec, const CdauConfig& cfg, uint64_t seed)
   m.layer_norm = cfg_.layer_norm;
   m.in = obs_dim_;
   m.out = act_dim_;
-  actor_ = baseline::make_mlp(m, gen_);
+  actor_ = nn::Mlp(m, gen_);
   m.out = 1;
-  value_ = baseline::make_mlp(m, gen_);
-  value_target_ = baseline::make_mlp(m, gen_);
+  value_ = nn::Mlp(m, gen_);
+  value_target_ = nn::Mlp(m, gen_);
   nn::hard_update(*value_target_, *value_);
   baseline::set_requires_grad(*value_target_, false);
   m.in = obs_dim_ + act_dim_;
-  adv_ = baseline::make_mlp(m, gen_);
+  adv_ = nn::Mlp(m, gen_);
   auto critic_params = value_->parameters();
   for (auto& p : adv_->parameters()) critic_params.push_back(p);
   critic_opt_ = make_rmsprop(critic_params, cfg_.critic_lr, cfg_.dt);

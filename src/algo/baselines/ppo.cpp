@@ -13,6 +13,7 @@
 
 #include "finerl/algo/ppo_agent.hpp"
 #include "finerl/core/time_scaling.hpp"
+#include "finerl/nn/distributions.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/optim.hpp"
 
@@ -141,12 +142,12 @@ PpoAgent::PpoAgent(const EnvSpec& spec, const PpoConfig& cfg, uint64_t seed)
   a.activation = nn::parse_activation(cfg_.activation);
   a.init = nn::Init::Normc;
   a.head_gain = 0.01;  // near-zero initial mean (as SB3's orthogonal 0.01 policy head)
-  actor_ = baseline::make_mlp(a, gen_);
+  actor_ = nn::Mlp(a, gen_);
   nn::MlpSpec v = a;
   v.hidden = cfg_.critic_hidden;
   v.out = 1;
   v.head_gain = 1.0;
-  critic_ = baseline::make_mlp(v, gen_);
+  critic_ = nn::Mlp(v, gen_);
   log_std_ = torch::full({act_dim_}, cfg_.log_std_init).requires_grad_(true);
   auto params = actor_->parameters();
   for (auto& p : critic_->parameters()) params.push_back(p);
@@ -218,7 +219,7 @@ UpdateStats PpoAgent::update() {
     torch::NoGradGuard no_grad;
     old_value = critic_->forward(obs).squeeze(-1).contiguous();
     next_value = critic_->forward(next_obs).squeeze(-1).contiguous();
-    old_log_prob = baseline::gaussian_log_prob(act, actor_->forward(obs), log_std_);
+    old_log_prob = nn::gaussian_log_prob(act, actor_->forward(obs), log_std_);
   }
   auto advantage = torch::empty({n}, f);
   compute_gae(roll_.reward, {old_value.data_ptr<float>(), static_cast<size_t>(n)},
@@ -234,8 +235,7 @@ UpdateStats PpoAgent::update() {
     for (int64_t start = 0; start < n; start += cfg_.minibatch) {
       const auto idx = perm.narrow(0, start, std::min(cfg_.minibatch, n - start));
       const auto o = obs.index_select(0, idx);
-      const auto log_prob =
-          baseline::gaussian_log_prob(act.index_select(0, idx), actor_->forward(o), log_std_);
+      const auto log_prob = nn::gaussian_log_prob(act.index_select(0, idx), actor_->forward(o), log_std_);
       auto adv = advantage.index_select(0, idx);
       if (cfg_.normalize_advantage && adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
       const auto value = critic_->forward(o).squeeze(-1);
@@ -247,8 +247,7 @@ UpdateStats PpoAgent::update() {
         stop = true;  // SB3: checked before the step, the minibatch is not applied
         break;
       }
-      const auto loss =
-          l.policy - cfg_.ent_coef * baseline::gaussian_entropy(log_std_) + cfg_.vf_coef * l.value;
+      const auto loss = l.policy - cfg_.ent_coef * nn::gaussian_entropy(log_std_) + cfg_.vf_coef * l.value;
       opt_->zero_grad();
       loss.backward();
       if (cfg_.max_grad_norm > 0.0)
@@ -268,7 +267,7 @@ UpdateStats PpoAgent::update() {
   const double k = std::max<int64_t>(steps, 1);
   stats.add("actor_loss", pg_sum / k);
   stats.add("critic_loss", v_sum / k);
-  stats.add("entropy", baseline::gaussian_entropy(log_std_).item<double>());
+  stats.add("entropy", nn::gaussian_entropy(log_std_).item<double>());
   stats.add("kl", kl_sum / k);
   stats.add("kl_last", last_kl);
   stats.add("clip_frac", cf_sum / k);

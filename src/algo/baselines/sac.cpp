@@ -13,6 +13,7 @@
 #include "finerl/algo/sac_agent.hpp"
 #include "finerl/algo/step_record.hpp"
 #include "finerl/core/time_scaling.hpp"
+#include "finerl/nn/distributions.hpp"
 #include "finerl/nn/io.hpp"
 #include "finerl/nn/optim.hpp"
 
@@ -65,7 +66,7 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
   a.out = 2 * act_dim_;
   a.activation = nn::Activation::ReLU;
   a.init = nn::Init::TorchDefault;
-  actor_ = baseline::make_mlp(a, gen_);
+  actor_ = nn::Mlp(a, gen_);
   baseline::TwinQSpec q{obs_dim_,
                         act_dim_,
                         cfg_.critic_hidden,
@@ -133,7 +134,7 @@ UpdateStats SacAgent::update() {
 
   // 1. Reparameterised action at s.
   auto [mean, log_std] = mean_log_std(b.obs);
-  const auto pi = baseline::tanh_gaussian_sample(mean, log_std, gen_);
+  const auto pi = nn::tanh_gaussian_sample(mean, log_std, gen_);
 
   // 2. Temperature (eq. 18), before the critic as in SB3.
   if (cfg_.auto_alpha) {
@@ -150,7 +151,7 @@ UpdateStats SacAgent::update() {
   {
     torch::NoGradGuard no_grad;
     auto [next_mean, next_log_std] = mean_log_std(b.next_obs);
-    const auto next = baseline::tanh_gaussian_sample(next_mean, next_log_std, gen_);
+    const auto next = nn::tanh_gaussian_sample(next_mean, next_log_std, gen_);
     const auto soft_q = critic_target_->min_q(b.next_obs, next.action) - alpha * next.log_prob;
     y = cfg_.reward_scale * b.reward + (1.0 - b.terminal) * cfg_.gamma * soft_q;
   }

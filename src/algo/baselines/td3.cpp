@@ -56,8 +56,8 @@ Td3Agent::Td3Agent(const EnvSpec& spec, const Td3Config& cfg, uint64_t seed)
   a.out = act_dim_;
   a.activation = nn::Activation::ReLU;
   a.init = nn::Init::TorchDefault;
-  actor_ = baseline::make_mlp(a, gen_);
-  actor_target_ = baseline::make_mlp(a, gen_);
+  actor_ = nn::Mlp(a, gen_);
+  actor_target_ = nn::Mlp(a, gen_);
   nn::hard_update(*actor_target_, *actor_);
   baseline::TwinQSpec q{obs_dim_, act_dim_, cfg_.critic_hidden, nn::Activation::ReLU, nn::Init::TorchDefault,
                         false};
