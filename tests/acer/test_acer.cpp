@@ -163,7 +163,7 @@ TEST(Common, NStepAdvantagesHandCase) {
 // ---- loss pieces vs hand computations
 // ---------------------------------------------------------------------------
 
-TEST(Losses, AcerHandCase) {
+TEST(Losses, AcerTdEstimateActorAndCriticLossesMatchHandComputation) {
   Tiny t(1, 0);
   const double gamma = 0.9, b = 1.5, beta = 0.1;
   // Behaviour log-densities: the current density shifted so that ratios are e^0.3, e^-0.5, e^0.9 ...
@@ -197,7 +197,7 @@ TEST(Losses, AcerHandCase) {
   EXPECT_LE(l.rho.max().item<double>(), b + 1e-6);
 }
 
-TEST(Losses, AcerNHandCase) {
+TEST(Losses, AcerNTdEstimateMatchesHandComputation) {
   Tiny t(1, 0);
   const double gamma = 0.9, b = 2.0;
   const double shift[2][3] = {{-0.3, 0.5, -0.9}, {0.2, -0.4, 0}};
@@ -225,7 +225,7 @@ TEST(Losses, AcerNHandCase) {
   }
 }
 
-TEST(Losses, SusacerHandCase) {
+TEST(Losses, SusacerTdEstimateWithSustainedChosenAndForcedRatiosMatchesHandComputation) {
   Tiny t(kSusBehaviourDim, 0);
   const double gamma = 0.9, b = 3.0, p_now = 0.5, p_old = 0.25, s_now = 0.3, s_old = 0.4;
   // Window 0: k = 0 decision, k = 1 sustained (a_1 = a_0), k = 2 chosen. Window 1: k = 0 decision, k = 1
@@ -339,7 +339,7 @@ void set_acerac_behaviour(Tiny& t) {
   t.w.prev_behaviour = {0.1f, 0.25f, 0.0f, 0.0f};
 }
 
-TEST(Losses, AceracHandCase) {
+TEST(Losses, AceracTdEstimateRatioAndActorLossMatchHandComputation) {
   Tiny t(2, 2);
   set_acerac_behaviour(t);
   const AceracParams p{0.6, 0.9, 2.0, 0.1};
@@ -353,7 +353,7 @@ TEST(Losses, AceracHandCase) {
   EXPECT_TRUE(std::isfinite(l.critic.item<double>()));
 }
 
-TEST(Losses, Acerac2020HandCase) {
+TEST(Losses, Acerac2020TdEstimateOverAllPrefixesMatchesHandComputation) {
   Tiny t(2, 0);
   set_acerac_behaviour(t);
   const Acerac2020Params p{0.6, 0.9, 2.0, 0.0};

@@ -205,7 +205,7 @@ Smoke smoke(const std::string& algo, const Config& cfg, int64_t steps, const std
   return s;
 }
 
-TEST(Smoke, Sac) {
+TEST(Smoke, SacGainsOver300PendulumReturnIn3000StepsWithFiniteStats) {
   Config c;
   c.set_list("sac.hidden", {"64", "64"});
   c.set("sac.learning_starts", "500");
@@ -216,7 +216,7 @@ TEST(Smoke, Sac) {
   EXPECT_GT(s.after, s.before + 300);
 }
 
-TEST(Smoke, Td3) {
+TEST(Smoke, Td3GainsOver200PendulumReturnIn6000StepsWithFiniteStats) {
   Config c;
   c.set_list("td3.hidden", {"64", "64"});
   c.set("td3.learning_starts", "500");
@@ -228,7 +228,7 @@ TEST(Smoke, Td3) {
   EXPECT_GT(s.after, s.before + 200);
 }
 
-TEST(Smoke, Cdau) {
+TEST(Smoke, CdauGainsOver100PendulumReturnIn3000StepsWithFiniteStats) {
   Config c;
   c.set_list("cdau.hidden", {"64", "64"});
   c.set("cdau.learning_starts", "500");
@@ -239,7 +239,7 @@ TEST(Smoke, Cdau) {
   EXPECT_GT(s.after, s.before + 100);
 }
 
-TEST(Smoke, Ppo) {
+TEST(Smoke, PpoHalvesItsCriticLossOver8IterationsWithFiniteStats) {
   Config c;
   c.set("ppo.horizon", "1024");
   c.set("ppo.gamma", "0.9");

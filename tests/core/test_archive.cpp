@@ -69,7 +69,7 @@ class ArchiveFiles : public ::testing::Test {
   std::string path_;
 };
 
-TEST(Archive, InMemoryRoundTrip) {
+TEST(Archive, SerializeDeserializeKeepsEveryValueTypeAndRngStream) {
   const Archive a = sample();
   const Archive b = Archive::deserialize(a.serialize());
   EXPECT_EQ(b.keys(), a.keys());
@@ -121,7 +121,7 @@ TEST_F(ArchiveFiles, FileRoundTripAndAtomicWrite) {
   EXPECT_EQ(names, std::vector<std::string>{"ckpt.bin"});
 }
 
-TEST_F(ArchiveFiles, TruncatedFile) {
+TEST_F(ArchiveFiles, TruncatedFileIsRejectedNamingThePathAndTruncation) {
   sample().write_file(path_);
   const std::string data = read_all(path_);
   for (size_t keep : {data.size() - 1, data.size() / 2, size_t{20}, size_t{4}}) {

@@ -100,7 +100,7 @@ TEST(Config, DefaultsAreRecordedAndMarkedUsed) {
   EXPECT_EQ(c.get_int("train.steps", 5), 1000);
 }
 
-TEST(Config, Overrides) {
+TEST(Config, SetAssignmentParsesScalarsListsQuotesAndSplitsAtTheFirstEquals) {
   auto c = Config::from_yaml_string("acerac: {alpha: 0.5, n: 2}\n");
   c.set_assignment("acerac.alpha=0.8");
   c.set_assignment(" acerac.n = 4 ");
@@ -297,7 +297,7 @@ TEST(Config, UnknownKeysWithSuggestion) {
   EXPECT_EQ(config_error([&] { d.check_all_used(); }), "unknown config key 'zzz.qqqqqq' = 1");
 }
 
-TEST(Config, DidYouMean) {
+TEST(Config, DidYouMeanSuggestsCaseTypoAndTranspositionNeighboursOnly) {
   const std::vector<std::string> names{"Pendulum", "Hopper", "HalfCheetah", "Walker2d", "Ant"};
   EXPECT_EQ(did_you_mean("pendulm", names), "Pendulum");
   EXPECT_EQ(did_you_mean("hopper", names), "Hopper");
@@ -377,7 +377,7 @@ acerac: {alpha: 0.5, hidden: [256, 256], name: "a: b", empty: "", t: "yes", nul:
   EXPECT_TRUE(Config::from_yaml_string(Config().to_yaml()).keys().empty());
 }
 
-TEST(Config, FormatDouble) {
+TEST(Config, FormatDoubleWritesShortestRoundTripTextAndYamlInfinity) {
   EXPECT_EQ(format_double(0.001), "0.001");
   EXPECT_EQ(format_double(1e-7), "1e-07");
   EXPECT_EQ(format_double(3.0), "3");

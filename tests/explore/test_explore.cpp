@@ -37,7 +37,7 @@ TEST(Ar1Density, FactorisedEqualsDenseReference) {
   }
 }
 
-TEST(Ar1Density, HandComputedSmallCase) {
+TEST(Ar1Density, TwoStepEpisodeStartAndWhiteNoiseCasesMatchHandComputation) {
   // L = 2, dim 1, alpha 0.5, std 1, episode start: ln N(x0; 0, 1) + ln N(x1; 0.5 x0, 0.75).
   const std::vector<double> xi = {1.0, 0.0}, s = {1.0};
   const double expect = (-0.5 * 1.0 - 0.5 * std::log(2 * M_PI)) +
