@@ -177,5 +177,27 @@ TEST(Drawbridge, AsAFlatEnvObservesGoalThenObservationAndReportsSuccess) {
   EXPECT_EQ(env->info()[0].value, 1.0);
 }
 
+// The picture shows the goal flag (green) and, when given, each subgoal as an orange ghost ship at its position.
+TEST(Drawbridge, RendersTheGoalAndSubgoals) {
+  Drawbridge t;
+  t.reset(0);
+  Frame plain, with_subgoal;
+  ASSERT_TRUE(t.render(400, 160, {}, plain));
+  ASSERT_EQ(plain.rgb.size(), 400u * 160 * 3);
+  auto count = [](const Frame& f, auto pred) {
+    int n = 0;
+    for (size_t i = 0; i < f.rgb.size(); i += 3) n += pred(f.rgb[i], f.rgb[i + 1], f.rgb[i + 2]) ? 1 : 0;
+    return n;
+  };
+  auto flag_green = [](int r, int g, int b) { return g > 150 && r < 90 && b < 90; };
+  auto orange = [](int r, int g, int b) { return r > 200 && g > 100 && g < 220 && b < 150; };
+  EXPECT_GT(count(plain, flag_green), 50);
+  EXPECT_EQ(count(plain, orange), 0);
+  const std::vector<std::vector<float>> subgoals = {{1.0f, 0.0f, 0.5f}};  // full sails at 5 m
+  ASSERT_TRUE(t.render(400, 160, subgoals, with_subgoal));
+  EXPECT_GT(count(with_subgoal, orange), 50);
+  EXPECT_THROW(t.render(4, 4, {}, plain), UsageError);
+}
+
 }  // namespace
 }  // namespace finerl::goal

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "canvas.hpp"
 #include "finerl/core/config.hpp"  // format_double
 #include "finerl/core/error.hpp"
 
@@ -17,7 +19,7 @@ double normalise(double p) {
 Drawbridge::Drawbridge(int max_episode_steps) {
   spec_.id = "Drawbridge";
   spec_.action = Box::uniform(1, -1.0f, 1.0f);
-  spec_.dt = 1.0;
+  spec_.dt = 0.05;  // nominal: the dynamics are per step; 20 steps per second for videos and time axes
   spec_.max_episode_steps = max_episode_steps < 0 ? kEpisodeSteps : max_episode_steps;
   spec_.observation =
       KeyedLayout::sorted({{"bridge_phase", 1}, {"sails_unfurled", 1}, {"ship_pos", 1}, {"ship_vel", 1}});
@@ -104,6 +106,50 @@ void Drawbridge::set_state(std::span<const double> st) {
   obs_k_ = static_cast<int64_t>(st[4]);
   goal_n_ = st[5];
   write_obs();
+}
+
+namespace {
+// A ship at position p (m) with sails s in [0, 1]; alpha < 1 draws a subgoal's ghost.
+void draw_ship(Canvas& c, double p, double s, double alpha, Rgb hull, Rgb sail) {
+  const double hx[] = {p - 0.45, p + 0.45, p + 0.3, p - 0.35}, hy[] = {0.12, 0.12, -0.15, -0.15};
+  c.polygon(hx, hy, 4, hull, alpha);
+  c.line(p, 0.12, p, 1.35, hull, alpha < 1.0 ? 1.5 : 2.5);
+  const double w = 0.05 + 0.55 * std::clamp(s, 0.0, 1.0);
+  const double sx[] = {p + 0.03, p + 0.03, p + 0.03 + w}, sy[] = {1.3, 0.25, 0.3};
+  c.polygon(sx, sy, 3, sail, alpha);
+}
+}  // namespace
+
+bool Drawbridge::render(int width, int height, std::span<const std::vector<float>> subgoals, Frame& out) {
+  Canvas c(width, height, -0.6, kRiverLength + 0.6, -1.0, 2.6, {0.93, 0.96, 1.0});
+  const Rgb water{0.36, 0.6, 0.86}, bank{0.45, 0.66, 0.38}, stone{0.45, 0.45, 0.5}, goal_c{0.2, 0.7, 0.3};
+  c.rect(0.0, -1.0, kRiverLength, 0.0, water);
+  c.rect(-0.6, -1.0, 0.0, 0.15, bank);
+  c.rect(kRiverLength, -1.0, kRiverLength + 0.6, 0.15, bank);
+  // Goal zone (success: |p_n - g_n| <= 0.1, i.e. p within 1 m of the desired position) and its flag.
+  const double g = (goal_n_ + 1.0) * kRiverLength / 2.0, r = spec_.goal_thresholds[0] * kRiverLength / 2.0;
+  c.rect(std::max(0.0, g - r), -1.0, std::min(kRiverLength, g + r), -0.02, {0.55, 0.85, 0.6});
+  c.line(g, -0.02, g, 1.9, {0.2, 0.2, 0.2}, 2.0);
+  const double fx[] = {g, g + 0.5, g}, fy[] = {1.9, 1.7, 1.5};
+  c.polygon(fx, fy, 3, goal_c);
+  // The bridge: two piers and a leaf hinged on the left pier that lifts by |angle(k)|.
+  const double left = kBridgePosition - 0.75, right = kBridgePosition + 0.75;
+  c.rect(left - 0.15, -1.0, left, 0.55, stone);
+  c.rect(right, -1.0, right + 0.15, 0.55, stone);
+  const double a = -bridge_angle(k_) * 3.141592653589793 / 180.0, len = right - left;
+  c.line(left, 0.5, left + len * std::cos(a), 0.5 + len * std::sin(a), {0.55, 0.3, 0.15}, 6.0);
+  for (const auto& sg : subgoals)
+    if (sg.size() == 3)
+      draw_ship(c, (sg[1] + 1.0) * kRiverLength / 2.0, (sg[0] + 1.0) / 2.0, 0.35, {0.9, 0.5, 0.1},
+                {1.0, 0.75, 0.4});
+  draw_ship(c, p_, s_, 1.0, {0.25, 0.2, 0.35}, {0.98, 0.98, 0.98});
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "step %lld   position %.2f m   velocity %+.4f m/step   sails %.2f   bridge %.0f deg",
+                static_cast<long long>(k_), p_, v_, s_, -bridge_angle(k_));
+  c.text_px(8, 20, line, {0.1, 0.1, 0.1}, std::max(10.0, height / 28.0));
+  c.to_frame(out);
+  return true;
 }
 
 }  // namespace finerl::goal

@@ -5,6 +5,8 @@
 #include "finerl/core/text.hpp"
 #include "finerl/env/goal/drawbridge.hpp"
 #include "finerl/env/goal/flat_goal_env.hpp"
+#include "finerl/env/goal/pendulum_hac.hpp"
+#include "finerl/env/goal/platforms.hpp"
 
 namespace finerl::goal {
 namespace {
@@ -24,8 +26,22 @@ const std::vector<GoalTaskEntry>& goal_task_registry() {
   static const std::vector<GoalTaskEntry> r = {
       {"Drawbridge",
        {"Drawbridge-v1"},
-       "goal task: sail past a late drawbridge; obs 5, act 1, dt 1 s, 1000 steps (ASRD Drawbridge-v1)",
+       "goal task: sail past a late drawbridge; obs 5, act 1, dt 0.05 s, 1000 steps (ASRD Drawbridge-v1)",
        [](const EnvOptions& o) { return std::make_unique<Drawbridge>(o.max_episode_steps); }},
+      {"PendulumHAC",
+       {"PendulumHAC-v1"},
+       "goal task: swing a pole up to a goal; obs 5, act 1, dt 0.02 s, 1000 steps (ASRD PendulumHAC-v1)",
+       [](const EnvOptions& o) { return std::make_unique<PendulumHAC>(o.max_episode_steps); }},
+      {"Platforms",
+       {"Platforms-v1"},
+       "goal task: ride two lifts up; obs 15, act 1, dt 0.0166666666666667 s, 500 steps (ASRD Platforms-v1)",
+       [](const EnvOptions& o) { return std::make_unique<Platforms>(o.max_episode_steps); }},
+      // Platforms with platform 1's velocity law corrected (omega2, the rate of its position law); finerl's
+      // variant, not a reference task (docs/envs-goal.md).
+      {"PlatformsFixed",
+       {"PlatformsFixed-v1"},
+       "Platforms, fixed vy; obs 15, act 1, dt 0.0166666666666667 s, 500 steps (ASRD PlatformsFixed-v1)",
+       [](const EnvOptions& o) { return std::make_unique<Platforms>(o.max_episode_steps, true); }},
   };
   return r;
 }

@@ -8,7 +8,8 @@
 // Observation keys (each 1-D in [-1, 1]): bridge_phase = 2k/1000 - 1 (lags one step: it shows k before the
 // increment), sails_unfurled = 2s - 1, ship_pos = 2p/10 - 1, ship_vel = v/0.03. Goal key ship_pos (desired 0.8,
 // i.e. 9 m). Subgoal keys sails_unfurled, ship_pos, ship_vel with default thresholds 0.1, 0.05, 0.2 (the HiTS
-// configs). Episode limit 1000 steps; dt = 1 (no physical time: one unit per step).
+// configs). Episode limit 1000 steps; dt = 0.05 s is nominal (the dynamics count steps; it sets the time axis of
+// reports and videos only).
 #include <array>
 
 #include "finerl/env/goal/goal_task.hpp"
@@ -35,6 +36,9 @@ class Drawbridge final : public GoalTask {
   // (p, v, s, k, desired ship_pos)
   std::vector<double> get_state() const override;
   void set_state(std::span<const double> state) override;
+  // The river, the bridge at its current angle, the ship with its sails, the goal zone and flag, and each
+  // subgoal as a translucent ship (subgoal layout: sails_unfurled, ship_pos, ship_vel).
+  bool render(int width, int height, std::span<const std::vector<float>> subgoals, Frame& out) override;
 
   // Bridge angle in degrees at step counter k (0: closed, -90: open).
   static double bridge_angle(int64_t k);

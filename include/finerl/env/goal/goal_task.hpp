@@ -40,7 +40,7 @@ struct KeyedLayout {
 struct GoalTaskSpec {
   std::string id;         // registry name, e.g. "Drawbridge"
   Box action;             // native action box
-  double dt = 0.0;        // control period (s); Drawbridge, which has no physical time, counts 1 per step
+  double dt = 0.0;        // control period (s); nominal for Drawbridge, whose dynamics count steps
   int max_episode_steps;  // the task's own episode limit (truncated at it); 0 = none
   KeyedLayout observation;
   Box observation_bounds;
