@@ -8,6 +8,7 @@ PKGS=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libgl1-mesa-dri ffmpeg zlib1g-dev  # headless rendering, H.264 video, PNG
+  libcairo2-dev                                     # 2-D pictures of the goal tasks
   python3 python3-numpy python3-matplotlib   # reports (Debian's /usr/bin/python3, no PyPI)
 )
 missing=()
