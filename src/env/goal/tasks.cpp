@@ -6,7 +6,6 @@
 #include "finerl/env/goal/drawbridge.hpp"
 #include "finerl/env/goal/flat_goal_env.hpp"
 #include "finerl/env/goal/pendulum_hac.hpp"
-#include "finerl/env/goal/pendulum_hac.hpp"
 #include "finerl/env/goal/platforms.hpp"
 
 namespace finerl::goal {
@@ -29,10 +28,6 @@ const std::vector<GoalTaskEntry>& goal_task_registry() {
        {"Drawbridge-v1"},
        "goal task: sail past a late drawbridge; obs 5, act 1, dt 0.05 s, 1000 steps (ASRD Drawbridge-v1)",
        [](const EnvOptions& o) { return std::make_unique<Drawbridge>(o.max_episode_steps); }},
-      {"PendulumHAC",
-       {"PendulumHAC-v1"},
-       "goal task: swing a pole up to a goal; obs 5, act 1, dt 0.02 s, 1000 steps (ASRD PendulumHAC-v1)",
-       [](const EnvOptions& o) { return std::make_unique<PendulumHAC>(o.max_episode_steps); }},
       {"PendulumHAC",
        {"PendulumHAC-v1"},
        "goal task: swing a pole up to a goal; obs 5, act 1, dt 0.02 s, 1000 steps (ASRD PendulumHAC-v1)",
