@@ -9,6 +9,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libgl1-mesa-dri ffmpeg zlib1g-dev  # headless rendering, H.264 video, PNG
   libcairo2-dev                                     # 2-D pictures of the goal tasks
+  libbox2d-dev                                      # Box2D 2.4.1: the Platforms goal task
   python3 python3-numpy python3-matplotlib   # reports (Debian's /usr/bin/python3, no PyPI)
 )
 missing=()

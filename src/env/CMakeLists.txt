@@ -2,7 +2,7 @@
 finerl_library(finerl_env ALIAS env SOURCES
     registry.cpp video.cpp wrappers.cpp
     classic/pendulum.cpp classic/tasks.cpp
-    goal/canvas.cpp goal/drawbridge.cpp goal/flat_goal_env.cpp goal/goal_task.cpp goal/pendulum_hac.cpp goal/tasks.cpp
+    goal/canvas.cpp goal/drawbridge.cpp goal/flat_goal_env.cpp goal/goal_task.cpp goal/pendulum_hac.cpp goal/platforms.cpp goal/tasks.cpp
     mujoco/ant.cpp mujoco/half_cheetah.cpp mujoco/hopper.cpp mujoco/models.cpp mujoco/mujoco_env.cpp
     mujoco/planar_walker.cpp mujoco/render.cpp mujoco/tasks.cpp mujoco/walker2d.cpp
   DEPS finerl_core mujoco::mujoco)
@@ -13,6 +13,11 @@ pkg_check_modules(CAIRO REQUIRED cairo)
 target_include_directories(finerl_env PRIVATE ${CAIRO_INCLUDE_DIRS})
 find_library(CAIRO_LIB cairo REQUIRED)
 target_link_libraries(finerl_env PRIVATE ${CAIRO_LIB})
+
+# Box2D 2.4.1 (Debian libbox2d-dev) for Platforms. Its CMake config gives box2d::box2d; the installed
+# finerlConfig.cmake finds it again (find_dependency) for find_package(finerl) consumers.
+find_package(box2d 2.4 REQUIRED CONFIG)
+target_link_libraries(finerl_env PRIVATE box2d::box2d)
 
 # Offscreen rendering (MuJoCo resolves GL at run time; we create the OSMesa context) and PNG compression. Linked by
 # absolute path so that find_package(finerl) consumers need no extra imported targets.
