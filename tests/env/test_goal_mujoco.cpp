@@ -1,10 +1,14 @@
 // Goal tasks on MuJoCo's dynamics: PendulumHAC's closed-form Euler step against hand-written substeps and
-// against the same pendulum written as MJCF and stepped by MuJoCo 2.2.2's mj_step (docs/envs-goal.md).
+// against the same pendulum written as MJCF and stepped by MuJoCo 2.2.2's mj_step; UR5Reacher's model (forward
+// kinematics against the closed form of its kinematic table, options, control limits), its reset and goals, and a
+// joint-space controller that reaches sampled goals (docs/envs-goal.md).
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -13,6 +17,7 @@
 #include "finerl/env/env.hpp"
 #include "finerl/env/goal/pendulum_hac.hpp"
 #include "finerl/env/goal/tasks.hpp"
+#include "finerl/env/goal/ur5_reacher.hpp"
 #include "finerl/env/mujoco/mujoco_env.hpp"  // load_mjcf_string
 
 namespace finerl::goal {
@@ -229,6 +234,219 @@ TEST(PendulumHAC, StateRoundTripIsExactAndTheFlatEnvTruncatesAt1000) {
   } while (!r.terminated && !r.truncated);
   EXPECT_TRUE(r.truncated);  // hanging still never reaches a goal within 16 deg of the top
   EXPECT_EQ(n, 1000);
+}
+
+// Closed-form FK from the kinematic table: shoulder at z 0.089159, pan q1 about z; the upper arm frame at
+// (0, 0.13585, 0) in the shoulder frame, turned +90 deg about y, then lift q2 about y; the forearm frame at
+// (0, -0.1197, 0.425) in it, elbow q3 about y; the wrist point at (0, 0, 0.39225) in the forearm frame. With
+// R_y(pi/2 + a) (0, 0, L) = (L cos a, 0, -L sin a), in the pan frame (x', y', z):
+//   elbow = (0.425 c2, 0.13585 - 0.1197, 0.089159 - 0.425 s2),
+//   wrist = elbow + (0.39225 c23, 0, -0.39225 s23); world x = c1 x' - s1 y', y = s1 x' + c1 y'.
+std::array<double, 3> pan_to_world(double q1, double x, double y, double z) {
+  return {std::cos(q1) * x - std::sin(q1) * y, std::sin(q1) * x + std::cos(q1) * y, z};
+}
+
+TEST(UR5Reacher, ForwardKinematicsMatchTheClosedFormOfTheTable) {
+  UR5Reacher t;
+  const mjModel* m = t.model();
+  mjData* d = mj_makeData(m);
+  const int forearm = mj_name2id(m, mjOBJ_BODY, "forearm_link");
+  const int wrist = mj_name2id(m, mjOBJ_SITE, "wrist");
+  ASSERT_GE(forearm, 0);
+  ASSERT_GE(wrist, 0);
+  double max_err = 0.0;
+  Rng rng(11);
+  for (int n = 0; n < 200; ++n) {
+    const double q1 = rng.uniform(-4, 4), q2 = rng.uniform(-4, 4), q3 = rng.uniform(-4, 4);
+    if (n == 0) {
+      d->qpos[0] = d->qpos[1] = d->qpos[2] = 0.0;
+    } else {
+      d->qpos[0] = q1;
+      d->qpos[1] = q2;
+      d->qpos[2] = q3;
+    }
+    mj_kinematics(m, d);
+    const double a = d->qpos[0], b = d->qpos[1], c = d->qpos[2];
+    const auto elbow = pan_to_world(a, 0.425 * std::cos(b), 0.13585 - 0.1197, 0.089159 - 0.425 * std::sin(b));
+    const auto wr = pan_to_world(a, 0.425 * std::cos(b) + 0.39225 * std::cos(b + c), 0.13585 - 0.1197,
+                                 0.089159 - 0.425 * std::sin(b) - 0.39225 * std::sin(b + c));
+    for (int k = 0; k < 3; ++k) {
+      max_err = std::max(max_err, std::abs(d->xpos[3 * forearm + k] - elbow[static_cast<size_t>(k)]));
+      max_err = std::max(max_err, std::abs(d->site_xpos[3 * wrist + k] - wr[static_cast<size_t>(k)]));
+    }
+    // The heights the goal rule uses are these.
+    ASSERT_NEAR(d->xpos[3 * forearm + 2], UR5Reacher::elbow_height(b), 1e-12);
+    ASSERT_NEAR(d->site_xpos[3 * wrist + 2], UR5Reacher::wrist_height(b, c), 1e-12);
+    if (n == 0) {  // q = 0: the arm lies along +x at shoulder height; wrist at x = 0.81725
+      EXPECT_NEAR(d->site_xpos[3 * wrist + 0], 0.81725, 1e-6);
+      EXPECT_NEAR(d->site_xpos[3 * wrist + 2], 0.089159, 1e-6);
+    }
+  }
+  std::printf("UR5Reacher FK: max |MuJoCo - closed form| over 200 poses (forearm origin, wrist) = %.3g m\n",
+              max_err);
+  // MuJoCo normalises the MJCF quaternion (0.707107, 0, 0.707107, 0) to exactly +90 deg about y.
+  EXPECT_LT(max_err, 1e-12);
+  // A positive lift lowers the arm.
+  d->qpos[0] = 0.0;
+  d->qpos[1] = 0.3;
+  d->qpos[2] = 0.0;
+  mj_kinematics(m, d);
+  EXPECT_LT(d->site_xpos[3 * wrist + 2], 0.089159);
+  mj_deleteData(d);
+}
+
+TEST(UR5Reacher, ModelOptionsJointsAndActuatorsAreTheReferences) {
+  UR5Reacher t;
+  const mjModel* m = t.model();
+  EXPECT_EQ(m->nq, 3);
+  EXPECT_EQ(m->nv, 3);
+  EXPECT_EQ(m->nu, 3);
+  EXPECT_EQ(m->opt.timestep, 0.002);
+  EXPECT_EQ(m->opt.integrator, mjINT_EULER);
+  EXPECT_EQ(m->opt.impratio, 5.0);
+  EXPECT_EQ(m->opt.tolerance, 1e-10);
+  EXPECT_EQ(m->opt.cone, mjCONE_ELLIPTIC);
+  EXPECT_DOUBLE_EQ(t.spec().dt, 0.03);
+  EXPECT_EQ(t.spec().max_episode_steps, 600);
+  const double masses[] = {4.0, 3.7, 8.393, 2.275};
+  for (int b = 1; b <= 4; ++b) EXPECT_DOUBLE_EQ(m->body_mass[b], masses[b - 1]) << b;
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_EQ(m->dof_damping[j], 10.0);
+    EXPECT_EQ(m->jnt_limited[j], 0);
+    EXPECT_EQ(m->actuator_gainprm[j * mjNGAIN], 10.0);
+    EXPECT_EQ(m->actuator_biasprm[j * mjNBIAS + 2], -10.0);
+    EXPECT_EQ(m->actuator_forcerange[2 * j + 1], 150.0);
+  }
+  for (int g = 0; g < m->ngeom; ++g) {
+    EXPECT_EQ(m->geom_condim[g], 4) << g;
+    EXPECT_EQ(m->geom_solref[g * mjNREF], 0.01) << g;
+    EXPECT_EQ(m->geom_solimp[g * mjNIMP], 0.99) << g;
+  }
+  EXPECT_EQ(t.spec().action.low, (std::vector<float>{-3.15f, -5.0f, -3.15f}));
+  EXPECT_EQ(t.spec().action.high, (std::vector<float>{3.15f, 5.0f, 3.15f}));
+  EXPECT_EQ(t.spec().subgoal.names(),
+            (std::vector<std::string>{"q1_shoulder_pan", "q2_shoulder_lift", "q3_elbow", "qd1_shoulder_pan",
+                                      "qd2_shoulder_lift", "qd3_elbow"}));
+  EXPECT_NEAR(t.spec().subgoal_thresholds[0], 0.174532925, 1e-9);
+  EXPECT_EQ(t.spec().subgoal_thresholds[5], 2.0);
+}
+
+TEST(UR5Reacher, ControlIsClampedToTheCtrlRangeAndTheServoForceIsAffine) {
+  UR5Reacher a, b;
+  a.reset(4);
+  b.reset(4);
+  for (int n = 0; n < 20; ++n) {
+    a.step(std::vector<float>{10.0f, -10.0f, 10.0f});
+    b.step(std::vector<float>{3.15f, -5.0f, 3.15f});
+    ASSERT_EQ(a.get_state(), b.get_state()) << n;
+  }
+  EXPECT_EQ(a.data()->ctrl[1], -5.0);
+  // force = clamp(10 ctrl - 10 qd, -150, 150), at the state the last substep started from (Euler).
+  mjData* d = mj_makeData(a.model());
+  mj_copyData(d, a.model(), a.data());
+  mj_forward(a.model(), d);
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(d->actuator_force[j], std::clamp(10.0 * d->ctrl[j] - 10.0 * d->qvel[j], -150.0, 150.0),
+                1e-12);
+  mj_deleteData(d);
+}
+
+TEST(UR5Reacher, ResetDrawsAReachableGoalThenTheStartPoseAndStepsOnceWithTheLeftoverControl) {
+  UR5Reacher t;
+  for (uint64_t seed = 0; seed < 300; ++seed) {
+    t.reset(seed);
+    const auto g = t.desired_goal();
+    ASSERT_GT(std::abs(g[0]), static_cast<float>(kPi / 4.0));
+    ASSERT_LE(g[1], 0.0f);
+    ASSERT_GE(g[1], static_cast<float>(-kPi / 4.0));
+    ASSERT_LE(std::abs(g[2]), static_cast<float>(kPi / 4.0));
+    ASSERT_GT(UR5Reacher::wrist_height(g[1], g[2]), 0.15 - 1e-6);
+    ASSERT_LE(std::abs(t.data()->qpos[0]), kPi / 8.0 + 0.01);
+    ASSERT_EQ(t.data()->ncon, 0) << "the start pose touches nothing";
+  }
+  // The start pose plus one mj_step: replayed on a fresh mjData, bit for bit.
+  UR5Reacher u;
+  u.reset(8);
+  Rng rng(8);
+  for (;;) {  // the goal's draws come first
+    const double g0 = rng.uniform(-kPi, kPi), g1 = rng.uniform(-kPi / 4.0, 0.0),
+                 g2 = rng.uniform(-kPi / 4.0, kPi / 4.0);
+    if (std::abs(g0) > kPi / 4.0 && UR5Reacher::elbow_height(g1) > 0.05 &&
+        UR5Reacher::wrist_height(g1, g2) > 0.15) {
+      EXPECT_EQ(u.desired_goal()[0], static_cast<float>(g0));
+      break;
+    }
+  }
+  mjData* d = mj_makeData(u.model());
+  d->qpos[0] = rng.uniform(-kPi / 8.0, kPi / 8.0);
+  d->qpos[1] = 3.22757851e-3;
+  d->qpos[2] = -1.27944547e-1;
+  mj_step(u.model(), d);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(u.data()->qpos[i], d->qpos[i]);
+    EXPECT_EQ(u.data()->qvel[i], d->qvel[i]);
+  }
+  mj_deleteData(d);
+  // After a step with a control, the next reset's one mj_step uses it (not zeroed).
+  u.step(std::vector<float>{3.0f, 0.0f, 0.0f});
+  u.reset(8);
+  EXPECT_EQ(u.data()->ctrl[0], 3.0);
+  UR5Reacher fresh;
+  fresh.reset(8);
+  EXPECT_GT(u.data()->qvel[0], fresh.data()->qvel[0]);
+}
+
+TEST(UR5Reacher, AGravityCompensatedJointSpaceControllerReachesSampledGoals) {
+  auto env = make_goal_task("UR5Reacher");
+  auto& t = dynamic_cast<UR5Reacher&>(*env);
+  int reached = 0;
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    t.reset(seed);
+    GoalStep r;
+    int n = 0;
+    do {
+      // Velocity servo: force = 10 (ctrl - qd). ctrl = 2 (goal - bound(q)) + gravity / 10 holds the goal.
+      std::vector<float> a(3);
+      for (int i = 0; i < 3; ++i) {
+        const double err = t.desired_goal()[static_cast<size_t>(i)] - UR5Reacher::bound(t.data()->qpos[i]);
+        a[static_cast<size_t>(i)] = static_cast<float>(2.0 * err + t.data()->qfrc_bias[i] / 10.0);
+      }
+      r = t.step(a);
+      ++n;
+    } while (!r.terminated && !r.truncated);
+    std::printf("UR5Reacher seed %d: %s after %d steps\n", static_cast<int>(seed),
+                r.success ? "reached" : "missed", n);
+    EXPECT_TRUE(r.success) << seed;
+    EXPECT_EQ(r.reward, r.success ? 0.0 : -1.0);
+    reached += r.success ? 1 : 0;
+  }
+  EXPECT_EQ(reached, 5);
+}
+
+TEST(UR5Reacher, StateRoundTripIsExactAndBadInputThrows) {
+  UR5Reacher a, b;
+  a.reset(2);
+  for (int i = 0; i < 30; ++i) a.step(std::vector<float>{1.0f, -2.0f, 0.5f});
+  b.set_state(a.get_state());
+  for (int i = 0; i < 50; ++i) {
+    a.step(std::vector<float>{-1.0f, 2.0f * std::sin(0.1f * static_cast<float>(i)), 1.0f});
+    b.step(std::vector<float>{-1.0f, 2.0f * std::sin(0.1f * static_cast<float>(i)), 1.0f});
+    ASSERT_EQ(a.get_state(), b.get_state()) << i;
+  }
+  std::vector<float> fa(6), fb(6);
+  a.project_subgoal(fa);
+  b.project_subgoal(fb);
+  EXPECT_EQ(fa, fb);
+  EXPECT_THROW(a.step(std::vector<float>{0.0f, std::nanf(""), 0.0f}), EnvError);
+  EXPECT_THROW(a.step(std::vector<float>{0.0f}), EnvError);
+  EXPECT_THROW(a.set_state(std::vector<double>(5, 0.0)), EnvError);
+  EXPECT_THROW(a.set_desired_goal(std::vector<float>{7.0f, 0.0f, 0.0f}), UsageError);
+  EXPECT_EQ(UR5Reacher::bound(-7.0), -(7.0 - 2.0 * kPi));
+  EXPECT_EQ(UR5Reacher::bound(7.0), 7.0 - 2.0 * kPi);
+  EXPECT_EQ(UR5Reacher::bound(-1.0), -1.0);
+  auto env = make_env("UR5Reacher");
+  EXPECT_EQ(env->spec().observation.dim(), 9u);
+  EXPECT_EQ(env->spec().action.dim(), 3u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "finerl/env/goal/flat_goal_env.hpp"
 #include "finerl/env/goal/pendulum_hac.hpp"
 #include "finerl/env/goal/platforms.hpp"
+#include "finerl/env/goal/ur5_reacher.hpp"
 
 namespace finerl::goal {
 namespace {
@@ -42,6 +43,10 @@ const std::vector<GoalTaskEntry>& goal_task_registry() {
        {"PlatformsFixed-v1"},
        "Platforms, true vy; obs 15, act 1, dt 0.01666666666666667 s, 500 steps (ASRD PlatformsFixed-v1)",
        [](const EnvOptions& o) { return std::make_unique<Platforms>(o.max_episode_steps, true); }},
+      {"UR5Reacher",
+       {"UR5Reacher-v1"},
+       "goal task: a UR5 arm to a goal pose; obs 9, act 3, dt 0.03 s, 600 steps (ASRD UR5Reacher-v1)",
+       [](const EnvOptions& o) { return std::make_unique<UR5Reacher>(o.max_episode_steps); }},
   };
   return r;
 }
