@@ -20,6 +20,7 @@
 #include "finerl/core/rng.hpp"
 #include "finerl/nn/distributions.hpp"
 #include "finerl/nn/mlp.hpp"
+#include "finerl/nn/state_fields.hpp"
 #include "finerl/replay/replay_buffer.hpp"
 
 namespace finerl::baseline {
@@ -90,10 +91,10 @@ struct OffPolicyState {
   Rng explore, replay;
   int64_t steps = 0, updates = 0;
 };
-// Saves / loads `state`, the replay buffer and the agent's torch generator under agent/ (the keys every off-policy
-// baseline uses: agent/generator, agent/replay, agent/rng/{explore,replay}, agent/{steps,updates}).
-void save_off_policy(Archive& ar, const OffPolicyState& state, const ReplayBuffer& replay,
-                     const at::Generator& gen);
-void load_off_policy(const Archive& ar, OffPolicyState& state, ReplayBuffer& replay, at::Generator& gen);
+// Adds `state`, the replay buffer and the agent's torch generator to an agent's state fields under agent/ (the
+// keys every off-policy baseline uses: agent/generator, agent/replay, agent/rng/{explore,replay},
+// agent/{steps,updates}).
+void add_off_policy_fields(nn::StateFields& f, OffPolicyState& state, ReplayBuffer& replay,
+                           at::Generator& gen);
 
 }  // namespace finerl::baseline

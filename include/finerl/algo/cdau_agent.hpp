@@ -47,6 +47,7 @@ class CdauAgent final : public Agent {
   TransitionBatch batch_;
   baseline::Row obs_row_;
   State state_;
+  nn::StateFields fields_;  // everything save/load hold
 };
 
 }  // namespace finerl

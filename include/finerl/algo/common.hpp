@@ -19,6 +19,7 @@
 #include "finerl/explore/ar1.hpp"
 #include "finerl/nn/distributions.hpp"
 #include "finerl/nn/mlp.hpp"
+#include "finerl/nn/state_fields.hpp"
 #include "finerl/replay/replay_buffer.hpp"
 
 namespace finerl::acer {
@@ -138,8 +139,8 @@ struct AcerCore {
   // update.
   void finish_stats(UpdateStats& s, const Losses& l);
 
-  // Checkpoint of everything above under agent/ (docs/algorithms.md, "Checkpoints"); the agent adds its
-  // exploration state. Policy files hold the actor only.
+  // Checkpoint of `fields` (docs/algorithms.md, "Checkpoints") and of the registry name, checked on load.
+  // Policy files hold the actor only.
   void save(Archive& ar) const;
   void load(const Archive& ar);
   void save_policy(Archive& ar) const;
@@ -158,6 +159,8 @@ struct AcerCore {
   std::vector<float> behaviour;  // behaviour data of the last act(explore=true), pushed by observe()
   std::vector<float> mean_buf;   // scratch for actor_mean
   int64_t env_steps = 0, updates = 0;
+  // Everything above that save/load hold, under agent/; each agent adds its exploration state to it.
+  nn::StateFields fields;
 };
 
 }  // namespace finerl::acer

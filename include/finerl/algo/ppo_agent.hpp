@@ -61,7 +61,8 @@ class PpoAgent final : public Agent {
   Rollout roll_;
   State state_;
   baseline::Row obs_row_;
-  std::vector<float> norm_;  // scratch for one normalised observation
+  std::vector<float> norm_;                 // scratch for one normalised observation
+  nn::StateFields fields_, policy_fields_;  // everything save/load and save_policy/load_policy hold
 };
 
 }  // namespace finerl

@@ -28,12 +28,6 @@ class SacAgent final : public Agent {
   void load_policy(const Archive& ar) override;
   bool export_policy(const std::string& path) const override;
 
-  const SacConfig& config() const { return cfg_; }
-  double alpha() const;
-  ReplayBuffer& replay() { return replay_; }
-  // min(Q1, Q2)(s, a) of the current critic, batch-1 (for HRL / tests).
-  double q_value(std::span<const float> obs, std::span<const float> action);
-
  private:
   using State = baseline::OffPolicyState;  // everything mutable besides networks, optimisers and replay
   std::pair<torch::Tensor, torch::Tensor> mean_log_std(const torch::Tensor& obs);
@@ -47,8 +41,9 @@ class SacAgent final : public Agent {
   std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_;
   ReplayBuffer replay_;
   TransitionBatch batch_;
-  baseline::Row obs_row_, act_row_;
+  baseline::Row obs_row_;
   State state_;
+  nn::StateFields fields_;  // everything save/load hold
 };
 
 }  // namespace finerl

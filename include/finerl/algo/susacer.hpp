@@ -43,8 +43,8 @@ class SusacerAgent final : public Agent {
   void observe(const Transition& t) override;
   void on_episode_start() override { sustain_.reset(); }
   UpdateStats update() override;
-  void save(Archive& ar) const override;
-  void load(const Archive& ar) override;
+  void save(Archive& ar) const override { core_.save(ar); }
+  void load(const Archive& ar) override { core_.load(ar); }
   void save_policy(Archive& ar) const override { core_.save_policy(ar); }
   void load_policy(const Archive& ar) override { core_.load_policy(ar); }
   bool export_policy(const std::string& path) const override { return core_.export_policy(path); }

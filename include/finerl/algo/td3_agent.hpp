@@ -44,6 +44,7 @@ class Td3Agent final : public Agent {
   TransitionBatch batch_;
   baseline::Row obs_row_;
   State state_;
+  nn::StateFields fields_;  // everything save/load hold
 };
 
 }  // namespace finerl

@@ -105,20 +105,12 @@ AceracAgent::AceracAgent(const AgentContext& ctx, const AceracConfig& cfg)
               .compat_length_scaling = cfg.compat_length_scaling,
               .compat_reward_discount_shift = cfg.compat_reward_discount_shift},
       noise_(Ar1Spec{cfg.alpha, std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
-      xi_(ctx.spec.action.dim()) {}
+      xi_(ctx.spec.action.dim()) {
+  core_.fields.object("agent/noise", noise_);
+}
 
 void AceracAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
   core_.act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1) (TNNLS eq. 4)
-}
-
-void AceracAgent::save(Archive& ar) const {
-  core_.save(ar);
-  noise_.save(ar, "agent/noise");
-}
-
-void AceracAgent::load(const Archive& ar) {
-  core_.load(ar);
-  noise_.load(ar, "agent/noise");
 }
 
 UpdateStats AceracAgent::update() {

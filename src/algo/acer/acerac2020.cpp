@@ -68,20 +68,12 @@ Acerac2020Agent::Acerac2020Agent(const AgentContext& ctx, const Acerac2020Config
               .beta = cfg.common.beta,
               .compat_length_scaling = cfg.compat_length_scaling},
       noise_(Ar1Spec{cfg.alpha, std::vector<double>(ctx.spec.action.dim(), cfg.common.std)}),
-      xi_(ctx.spec.action.dim()) {}
+      xi_(ctx.spec.action.dim()) {
+  core_.fields.object("agent/noise", noise_);
+}
 
 void Acerac2020Agent::act(std::span<const float> obs, bool explore, std::span<float> action) {
   core_.act_ar1(obs, explore, action, noise_, xi_);  // a_t = A(s_t) + xi_t, xi AR(1)
-}
-
-void Acerac2020Agent::save(Archive& ar) const {
-  core_.save(ar);
-  noise_.save(ar, "agent/noise");
-}
-
-void Acerac2020Agent::load(const Archive& ar) {
-  core_.load(ar);
-  noise_.load(ar, "agent/noise");
 }
 
 UpdateStats Acerac2020Agent::update() {

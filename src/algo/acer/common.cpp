@@ -134,6 +134,21 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
   std_t = torch::full({act_dim}, cfg.std, torch::kFloat32);
   behaviour.assign(static_cast<size_t>(behaviour_dim), 0.0f);
   mean_buf.assign(static_cast<size_t>(act_dim), 0.0f);
+  // Checkpoints written before the agents shared one key scheme (docs/algorithms.md, "Checkpoints") used
+  // agent/actor_opt, agent/critic_opt and agent/env_steps: they are read under those names.
+  fields.module("agent/actor", *actor)
+      .module("agent/critic", *critic)
+      .optimizer("agent/opt/actor", *actor_opt)
+      .renamed_from("agent/actor_opt")
+      .optimizer("agent/opt/critic", *critic_opt)
+      .renamed_from("agent/critic_opt")
+      .object("agent/replay", *replay)
+      .rng("agent/rng/explore", explore_rng)
+      .rng("agent/rng/replay", replay_rng)
+      .vector("agent/behaviour", behaviour)
+      .value("agent/steps", env_steps)
+      .renamed_from("agent/env_steps")
+      .value("agent/updates", updates);
 }
 
 UpdateSchedule AcerCore::schedule() const {
@@ -215,43 +230,16 @@ void AcerCore::finish_stats(UpdateStats& s, const Losses& l) {
   s.add("d_abs", l.d.abs().mean().item<double>());
 }
 
-namespace {
-// Checkpoints written before the agents shared one key scheme (docs/algorithms.md, "Checkpoints") used
-// agent/actor_opt, agent/critic_opt and agent/env_steps; they are read under those names when the new one is
-// missing.
-const std::string& key_or_legacy(const Archive& ar, const std::string& key, const std::string& legacy) {
-  return ar.has(key) || !ar.has(legacy) ? key : legacy;
-}
-}  // namespace
-
 void AcerCore::save(Archive& ar) const {
   ar.put_string("agent/algo", name);
-  nn::save_module(ar, "agent/actor", *actor);
-  nn::save_module(ar, "agent/critic", *critic);
-  nn::save_optimizer(ar, "agent/opt/actor", *actor_opt);
-  nn::save_optimizer(ar, "agent/opt/critic", *critic_opt);
-  replay->save(ar, "agent/replay");
-  ar.put_rng("agent/rng/explore", explore_rng);
-  ar.put_rng("agent/rng/replay", replay_rng);
-  ar.put_vector("agent/behaviour", behaviour);
-  ar.put("agent/steps", env_steps);
-  ar.put("agent/updates", updates);
+  fields.save(ar);
 }
 
 void AcerCore::load(const Archive& ar) {
   if (ar.has("agent/algo") && ar.get_string("agent/algo") != name)
     throw CheckpointError("checkpoint holds a '" + ar.get_string("agent/algo") + "' agent, not '" + name +
                           "'");
-  nn::load_module(ar, "agent/actor", *actor);
-  nn::load_module(ar, "agent/critic", *critic);
-  nn::load_optimizer(ar, key_or_legacy(ar, "agent/opt/actor", "agent/actor_opt"), *actor_opt);
-  nn::load_optimizer(ar, key_or_legacy(ar, "agent/opt/critic", "agent/critic_opt"), *critic_opt);
-  replay->load(ar, "agent/replay");
-  ar.get_rng("agent/rng/explore", explore_rng);
-  ar.get_rng("agent/rng/replay", replay_rng);
-  ar.get_into("agent/behaviour", std::span<float>(behaviour));
-  env_steps = ar.get<int64_t>(key_or_legacy(ar, "agent/steps", "agent/env_steps"));
-  updates = ar.get<int64_t>("agent/updates");
+  fields.load(ar);
 }
 
 void AcerCore::save_policy(Archive& ar) const {

@@ -74,7 +74,12 @@ SusacerAgent::SusacerAgent(const AgentContext& ctx, const SusacerConfig& cfg)
       constant_std_(cfg.compat_constant_std),
       decision_fraction_(cfg.compat_decision_fraction),
       sustain_(SustainSchedule{cfg.e0, cfg.t_e}, n_),  // L_max = n
-      last_action_(ctx.spec.action.dim(), 0.0f) {}
+      last_action_(ctx.spec.action.dim(), 0.0f) {
+  core_.fields.object("agent/sustain", sustain_)
+      .vector("agent/last_action", last_action_)
+      .flag("agent/last_flagged", last_flagged_)
+      .value("agent/decisions", decisions_);
+}
 
 double SusacerAgent::behaviour_std() const {
   const double std = core_.cfg.std;
@@ -129,22 +134,6 @@ UpdateStats SusacerAgent::update() {
   c.finish_stats(s, l);
   s.add("expected_duration", e_now);
   return s;
-}
-
-void SusacerAgent::save(Archive& ar) const {
-  core_.save(ar);
-  sustain_.save(ar, "agent/sustain");
-  ar.put_vector("agent/last_action", last_action_);
-  ar.put<uint8_t>("agent/last_flagged", last_flagged_ ? 1 : 0);
-  ar.put("agent/decisions", decisions_);
-}
-
-void SusacerAgent::load(const Archive& ar) {
-  core_.load(ar);
-  sustain_.load(ar, "agent/sustain");
-  ar.get_into("agent/last_action", std::span<float>(last_action_));
-  last_flagged_ = ar.get<uint8_t>("agent/last_flagged") != 0;
-  decisions_ = ar.get<int64_t>("agent/decisions");
 }
 
 }  // namespace finerl::acer

@@ -73,23 +73,14 @@ std::vector<int64_t> read_hidden(const Config& c, const std::string& key, const 
   return h;
 }
 
-void save_off_policy(Archive& ar, const OffPolicyState& state, const ReplayBuffer& replay,
-                     const at::Generator& gen) {
-  nn::save_generator(ar, "agent/generator", gen);
-  replay.save(ar, "agent/replay");
-  ar.put_rng("agent/rng/explore", state.explore);
-  ar.put_rng("agent/rng/replay", state.replay);
-  ar.put("agent/steps", state.steps);
-  ar.put("agent/updates", state.updates);
-}
-
-void load_off_policy(const Archive& ar, OffPolicyState& state, ReplayBuffer& replay, at::Generator& gen) {
-  nn::load_generator(ar, "agent/generator", gen);
-  replay.load(ar, "agent/replay");
-  ar.get_rng("agent/rng/explore", state.explore);
-  ar.get_rng("agent/rng/replay", state.replay);
-  state.steps = ar.get<int64_t>("agent/steps");
-  state.updates = ar.get<int64_t>("agent/updates");
+void add_off_policy_fields(nn::StateFields& f, OffPolicyState& state, ReplayBuffer& replay,
+                           at::Generator& gen) {
+  f.generator("agent/generator", gen)
+      .object("agent/replay", replay)
+      .rng("agent/rng/explore", state.explore)
+      .rng("agent/rng/replay", state.replay)
+      .value("agent/steps", state.steps)
+      .value("agent/updates", state.updates);
 }
 
 }  // namespace finerl::baseline

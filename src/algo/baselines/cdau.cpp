@@ -87,6 +87,14 @@ CdauAgent::CdauAgent(const EnvSpec& spec, const CdauConfig& cfg, uint64_t seed)
   state_.explore = Rng::derive(seed, "cdau/explore");
   state_.replay = Rng::derive(seed, "cdau/replay");
   ou_.reset(state_.explore);
+  fields_.module("agent/actor", *actor_)
+      .module("agent/value", *value_)
+      .module("agent/value_target", *value_target_)
+      .module("agent/advantage", *adv_)
+      .optimizer("agent/opt/actor", *actor_opt_)
+      .optimizer("agent/opt/critic", *critic_opt_)
+      .object("agent/ou", ou_);
+  baseline::add_off_policy_fields(fields_, state_, replay_, gen_);
 }
 
 void CdauAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
@@ -142,25 +150,11 @@ UpdateStats CdauAgent::update() {
 }
 
 void CdauAgent::save(Archive& ar) const {
-  nn::save_module(ar, "agent/actor", *actor_);
-  nn::save_module(ar, "agent/value", *value_);
-  nn::save_module(ar, "agent/value_target", *value_target_);
-  nn::save_module(ar, "agent/advantage", *adv_);
-  nn::save_optimizer(ar, "agent/opt/actor", *actor_opt_);
-  nn::save_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  ou_.save(ar, "agent/ou");
-  baseline::save_off_policy(ar, state_, replay_, gen_);
+  fields_.save(ar);
 }
 
 void CdauAgent::load(const Archive& ar) {
-  nn::load_module(ar, "agent/actor", *actor_);
-  nn::load_module(ar, "agent/value", *value_);
-  nn::load_module(ar, "agent/value_target", *value_target_);
-  nn::load_module(ar, "agent/advantage", *adv_);
-  nn::load_optimizer(ar, "agent/opt/actor", *actor_opt_);
-  nn::load_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  ou_.load(ar, "agent/ou");
-  baseline::load_off_policy(ar, state_, replay_, gen_);
+  fields_.load(ar);
 }
 
 void CdauAgent::save_policy(Archive& ar) const {

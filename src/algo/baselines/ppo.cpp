@@ -162,6 +162,28 @@ PpoAgent::PpoAgent(const EnvSpec& spec, const PpoConfig& cfg, uint64_t seed)
   roll_.reward.reserve(h);
   roll_.terminated.reserve(h);
   roll_.episode_end.reserve(h);
+  using Size = nn::StateFields::Size;
+  fields_.module("agent/actor", *actor_)
+      .module("agent/critic", *critic_)
+      .tensor("agent/log_std", log_std_)
+      .optimizer("agent/opt/all", *opt_)  // one Adam over actor, critic and log-std
+      .renamed_from("agent/opt")
+      .generator("agent/generator", gen_)
+      .object("agent/obs_rms", obs_rms_)
+      .vector("agent/rollout/obs", roll_.obs, Size::Any)
+      .vector("agent/rollout/next_obs", roll_.next_obs, Size::Any)
+      .vector("agent/rollout/action", roll_.action, Size::Any)
+      .vector("agent/rollout/reward", roll_.reward, Size::Any)
+      .vector("agent/rollout/terminated", roll_.terminated, Size::Any)
+      .vector("agent/rollout/episode_end", roll_.episode_end, Size::Any)
+      .rng("agent/rng/explore", state_.explore)
+      .value("agent/steps", state_.steps)
+      .value("agent/iterations", state_.iterations)
+      .vector("agent/pending_action", state_.pending_action)
+      .flag("agent/has_pending", state_.has_pending);
+  policy_fields_.module("policy/actor", *actor_)
+      .tensor("policy/log_std", log_std_)
+      .object("policy/obs_rms", obs_rms_);
 }
 
 void PpoAgent::normalized(std::span<const float> obs, std::span<float> out) const {
@@ -279,61 +301,19 @@ UpdateStats PpoAgent::update() {
 }
 
 void PpoAgent::save(Archive& ar) const {
-  nn::save_module(ar, "agent/actor", *actor_);
-  nn::save_module(ar, "agent/critic", *critic_);
-  nn::save_tensor(ar, "agent/log_std", log_std_);
-  nn::save_optimizer(ar, "agent/opt", *opt_);
-  nn::save_generator(ar, "agent/generator", gen_);
-  obs_rms_.save(ar, "agent/obs_rms");
-  ar.put_vector("agent/rollout/obs", roll_.obs);
-  ar.put_vector("agent/rollout/next_obs", roll_.next_obs);
-  ar.put_vector("agent/rollout/action", roll_.action);
-  ar.put_vector("agent/rollout/reward", roll_.reward);
-  ar.put_vector("agent/rollout/terminated", roll_.terminated);
-  ar.put_vector("agent/rollout/episode_end", roll_.episode_end);
-  ar.put_rng("agent/rng/explore", state_.explore);
-  ar.put("agent/steps", state_.steps);
-  ar.put("agent/iterations", state_.iterations);
-  ar.put_vector("agent/pending_action", state_.pending_action);
-  ar.put("agent/has_pending", static_cast<uint8_t>(state_.has_pending));
+  fields_.save(ar);
 }
 
 void PpoAgent::load(const Archive& ar) {
-  nn::load_module(ar, "agent/actor", *actor_);
-  nn::load_module(ar, "agent/critic", *critic_);
-  {
-    torch::NoGradGuard no_grad;
-    log_std_.copy_(nn::load_tensor(ar, "agent/log_std"));
-  }
-  nn::load_optimizer(ar, "agent/opt", *opt_);
-  nn::load_generator(ar, "agent/generator", gen_);
-  obs_rms_.load(ar, "agent/obs_rms");
-  roll_.obs = ar.get_vector<float>("agent/rollout/obs");
-  roll_.next_obs = ar.get_vector<float>("agent/rollout/next_obs");
-  roll_.action = ar.get_vector<float>("agent/rollout/action");
-  roll_.reward = ar.get_vector<float>("agent/rollout/reward");
-  roll_.terminated = ar.get_vector<uint8_t>("agent/rollout/terminated");
-  roll_.episode_end = ar.get_vector<uint8_t>("agent/rollout/episode_end");
-  ar.get_rng("agent/rng/explore", state_.explore);
-  state_.steps = ar.get<int64_t>("agent/steps");
-  state_.iterations = ar.get<int64_t>("agent/iterations");
-  state_.pending_action = ar.get_vector<float>("agent/pending_action");
-  state_.has_pending = ar.get<uint8_t>("agent/has_pending") != 0;
+  fields_.load(ar);
 }
 
 void PpoAgent::save_policy(Archive& ar) const {
-  nn::save_module(ar, "policy/actor", *actor_);
-  nn::save_tensor(ar, "policy/log_std", log_std_);
-  obs_rms_.save(ar, "policy/obs_rms");
+  policy_fields_.save(ar);
 }
 
 void PpoAgent::load_policy(const Archive& ar) {
-  nn::load_module(ar, "policy/actor", *actor_);
-  {
-    torch::NoGradGuard no_grad;
-    log_std_.copy_(nn::load_tensor(ar, "policy/log_std"));
-  }
-  obs_rms_.load(ar, "policy/obs_rms");
+  policy_fields_.load(ar);
 }
 
 bool PpoAgent::export_policy(const std::string& path) const {

@@ -58,8 +58,7 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
       gen_(nn::make_generator(Rng::derive(seed, "sac/torch").next_u64())),
       replay_(ReplaySpec{cfg.buffer_size, static_cast<int>(spec.observation.dim()),
                          static_cast<int>(spec.action.dim())}),
-      obs_row_(obs_dim_),
-      act_row_(act_dim_) {
+      obs_row_(obs_dim_) {
   nn::MlpSpec a;
   a.in = obs_dim_;
   a.hidden = cfg_.actor_hidden;
@@ -83,10 +82,14 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
   alpha_opt_ = nn::make_adam({log_alpha_}, {cfg_.alpha_lr, 0.9, 0.999, cfg_.adam_eps});
   state_.explore = Rng::derive(seed, "sac/explore");
   state_.replay = Rng::derive(seed, "sac/replay");
-}
-
-double SacAgent::alpha() const {
-  return std::exp(log_alpha_.item<double>());
+  fields_.module("agent/actor", *actor_)
+      .module("agent/critic", *critic_)
+      .module("agent/critic_target", *critic_target_)
+      .tensor("agent/log_alpha", log_alpha_)
+      .optimizer("agent/opt/actor", *actor_opt_)
+      .optimizer("agent/opt/critic", *critic_opt_)
+      .optimizer("agent/opt/alpha", *alpha_opt_);
+  baseline::add_off_policy_fields(fields_, state_, replay_, gen_);
 }
 
 std::pair<torch::Tensor, torch::Tensor> SacAgent::mean_log_std(const torch::Tensor& obs) {
@@ -182,34 +185,12 @@ UpdateStats SacAgent::update() {
   return stats;
 }
 
-double SacAgent::q_value(std::span<const float> obs, std::span<const float> action) {
-  torch::InferenceMode guard;
-  return critic_->min_q(obs_row_.set(obs), act_row_.set(action)).item<double>();
-}
-
 void SacAgent::save(Archive& ar) const {
-  nn::save_module(ar, "agent/actor", *actor_);
-  nn::save_module(ar, "agent/critic", *critic_);
-  nn::save_module(ar, "agent/critic_target", *critic_target_);
-  nn::save_tensor(ar, "agent/log_alpha", log_alpha_);
-  nn::save_optimizer(ar, "agent/opt/actor", *actor_opt_);
-  nn::save_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  nn::save_optimizer(ar, "agent/opt/alpha", *alpha_opt_);
-  baseline::save_off_policy(ar, state_, replay_, gen_);
+  fields_.save(ar);
 }
 
 void SacAgent::load(const Archive& ar) {
-  nn::load_module(ar, "agent/actor", *actor_);
-  nn::load_module(ar, "agent/critic", *critic_);
-  nn::load_module(ar, "agent/critic_target", *critic_target_);
-  {
-    torch::NoGradGuard no_grad;
-    log_alpha_.copy_(nn::load_tensor(ar, "agent/log_alpha"));  // same tensor: the optimiser keeps its handle
-  }
-  nn::load_optimizer(ar, "agent/opt/actor", *actor_opt_);
-  nn::load_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  nn::load_optimizer(ar, "agent/opt/alpha", *alpha_opt_);
-  baseline::load_off_policy(ar, state_, replay_, gen_);
+  fields_.load(ar);
 }
 
 void SacAgent::save_policy(Archive& ar) const {

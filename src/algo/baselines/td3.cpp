@@ -70,6 +70,14 @@ Td3Agent::Td3Agent(const EnvSpec& spec, const Td3Config& cfg, uint64_t seed)
   critic_opt_ = nn::make_adam(critic_->parameters(), {cfg_.critic_lr, 0.9, 0.999, cfg_.adam_eps});
   state_.explore = Rng::derive(seed, "td3/explore");
   state_.replay = Rng::derive(seed, "td3/replay");
+  fields_.module("agent/actor", *actor_)
+      .module("agent/actor_target", *actor_target_)
+      .module("agent/critic", *critic_)
+      .module("agent/critic_target", *critic_target_)
+      .optimizer("agent/opt/actor", *actor_opt_)
+      .optimizer("agent/opt/critic", *critic_opt_)
+      .value("agent/last_actor_loss", state_.last_actor_loss);
+  baseline::add_off_policy_fields(fields_, state_, replay_, gen_);
 }
 
 void Td3Agent::act(std::span<const float> obs, bool explore, std::span<float> action) {
@@ -132,25 +140,11 @@ UpdateStats Td3Agent::update() {
 }
 
 void Td3Agent::save(Archive& ar) const {
-  nn::save_module(ar, "agent/actor", *actor_);
-  nn::save_module(ar, "agent/actor_target", *actor_target_);
-  nn::save_module(ar, "agent/critic", *critic_);
-  nn::save_module(ar, "agent/critic_target", *critic_target_);
-  nn::save_optimizer(ar, "agent/opt/actor", *actor_opt_);
-  nn::save_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  baseline::save_off_policy(ar, state_, replay_, gen_);
-  ar.put("agent/last_actor_loss", state_.last_actor_loss);
+  fields_.save(ar);
 }
 
 void Td3Agent::load(const Archive& ar) {
-  nn::load_module(ar, "agent/actor", *actor_);
-  nn::load_module(ar, "agent/actor_target", *actor_target_);
-  nn::load_module(ar, "agent/critic", *critic_);
-  nn::load_module(ar, "agent/critic_target", *critic_target_);
-  nn::load_optimizer(ar, "agent/opt/actor", *actor_opt_);
-  nn::load_optimizer(ar, "agent/opt/critic", *critic_opt_);
-  baseline::load_off_policy(ar, state_, replay_, gen_);
-  state_.last_actor_loss = ar.get<double>("agent/last_actor_loss");
+  fields_.load(ar);
 }
 
 void Td3Agent::save_policy(Archive& ar) const {
