@@ -1,5 +1,6 @@
-// Env step throughput of the MuJoCo tasks with random actions, against a bare mj_step loop on the same model
-// (docs/benchmarks-env.md). Torch-free: links finerl_env only.
+// Env step throughput of the MuJoCo tasks with random actions, against a bare mj_step loop on the same model,
+// and of the goal tasks (directly and through make_env) (docs/benchmarks-env.md). Torch-free: links finerl_env
+// only.
 //
 // Both loops run 1000-step segments from the env's reset state with the same table of uniform random actions
 // in the native box and ignore termination (the bare env keeps simulating), so they visit the same kind of
@@ -12,6 +13,7 @@
 
 #include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/env/goal/tasks.hpp"
 #include "finerl/env/mujoco/robots.hpp"
 
 namespace {
@@ -126,6 +128,48 @@ void BM_Render(benchmark::State& state) {
   state.SetLabel(std::string(task_name(task)) + " " + std::to_string(w) + "x" + std::to_string(h));
 }
 
+// A goal task stepped directly (GoalTask::step, no wrappers), resetting at its own episode ends (Platforms
+// rebuilds its Box2D world at each reset: included). Indexed by the goal-task registry.
+void BM_GoalTaskStep(benchmark::State& state) {
+  const auto& entry = finerl::goal::goal_task_registry().at(static_cast<size_t>(state.range(0)));
+  auto task = finerl::goal::make_goal_task(entry.name);
+  const auto actions = action_table(task->spec().action.dim());
+  uint64_t seed = 0;
+  int k = 0;
+  bool done = true;
+  for (auto _ : state) {
+    if (done) task->reset(seed++);
+    const auto r = task->step(actions[k]);
+    done = r.terminated || r.truncated;
+    k = (k + 1) % kSegment;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(entry.name);
+}
+
+// The same task through make_env: FlatGoalEnv ([goal, observation], success info) and the standard wrappers.
+void BM_GoalMakeEnvStep(benchmark::State& state) {
+  const auto& entry = finerl::goal::goal_task_registry().at(static_cast<size_t>(state.range(0)));
+  auto env = finerl::make_env(entry.name);
+  const auto actions = action_table(env->spec().action.dim());
+  uint64_t seed = 0;
+  int k = 0;
+  bool done = true;
+  for (auto _ : state) {
+    if (done) env->reset(seed++);
+    const auto r = env->step(actions[k]);
+    done = r.terminated || r.truncated;
+    k = (k + 1) % kSegment;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(entry.name);
+}
+
+void goal_task_args(benchmark::internal::Benchmark* b) {
+  const auto n = static_cast<int64_t>(finerl::goal::goal_task_registry().size());
+  for (int64_t i = 0; i < n; ++i) b->Arg(i);
+}
+
 void task_divisor_args(benchmark::internal::Benchmark* b) {
   for (int task = 0; task < 4; ++task)
     for (int d : {1, 3, 10}) b->Args({task, d});
@@ -134,6 +178,8 @@ void task_divisor_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_EnvStep)->Apply(task_divisor_args);
 BENCHMARK(BM_BareMjStep)->Apply(task_divisor_args);
 BENCHMARK(BM_MakeEnvStep)->DenseRange(0, 3);
+BENCHMARK(BM_GoalTaskStep)->Apply(goal_task_args);
+BENCHMARK(BM_GoalMakeEnvStep)->Apply(goal_task_args);
 BENCHMARK(BM_Render)
     ->Args({1, 320, 240})
     ->Args({1, 640, 480})
