@@ -1,9 +1,9 @@
 #pragma once
 // ACER with constant trajectory length n ("FastACER" in the authors' lychanl/acer-release, the SusACER
 // paper's ACER baseline; docs/algorithms.md):
-//   A^m = sum_{k<m} gamma^k r_k + gamma^m V(s_m) - V(s_0),  IS^m = prod_{k<m} pi/pi_old,  rho^m =
-//   psi_b(IS^m), d = (1/n) sum_m A^m rho^m;  actor ascent grad ln pi(a_0|s_0) d,  critic ascent grad V(s_0)
-//   d.
+//   A^m = sum_{k<m} gamma^k r_k + gamma^m V(s_m) - V(s_0),  IS^m = prod_{k<m} pi/pi_old,
+//   rho^m = psi_b(IS^m),  d = (1/n) sum_m A^m rho^m;
+//   actor ascent grad ln pi(a_0|s_0) d,  critic ascent grad V(s_0) d.
 #include "finerl/algo/acer.hpp"
 
 namespace finerl::acer {

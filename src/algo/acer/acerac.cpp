@@ -6,8 +6,8 @@
 //   u_{j+L-1} = A(s_{j+L}) + alpha (a_{j+L-1} - A(s_{j+L-1}))
 //   d   = sum_{i<L} gamma^i r_{j+i} + gamma^L W(u_{j+L-1}, s_{j+L}) [0 if terminal] - W(u_{j-1}, s_j)  (line 7)
 //   rho = psi_b(pi(a_j..a_{j+L-1} | s, X_{j-1}; theta) / pi_old), with the L-step marginals         (line 8)
-//   actor ascent:  grad ln pi * d rho + gamma^L grad_theta W(u_{j+L-1}(theta), s_{j+L}) rho - grad L(s_j)
-//                                                                                                    (line 9)
+//   actor ascent:  grad ln pi * d rho + gamma^L grad_theta W(u_{j+L-1}(theta), s_{j+L}) rho
+//                  - grad L(s_j)                                                                     (line 9)
 //   critic ascent: grad_nu W(u_{j-1}, s_j) d rho                                                     (line 10)
 // ln pi uses the O(L) factorised AR(1) density (explore/density.hpp has the dense reference it equals).
 #include "finerl/algo/acerac.hpp"

@@ -2,8 +2,9 @@
 // V(s). For a window i..i+L-1 and every n = 1..tau:
 //   d_i^n = (sum_{k<n} gamma^k r_{i+k} + gamma^n V(s_{i+n}) [0 if terminal] - V(s_i)) psi_b(pi^n / pi_old^n),
 //   with pi^n the n-step sequence density (the first n causal factors; conditional on xi_{i-1} unless i
-//   starts an episode) and d_i^n = 0 for n > L (the window was cut there); actor ascent  (1/tau) sum_n grad
-//   ln pi^n d_i^n - grad L(s_i),   critic ascent (1/tau) sum_n grad V(s_i) d_i^n.
+//   starts an episode) and d_i^n = 0 for n > L (the window was cut there);
+//   actor ascent  (1/tau) sum_n grad ln pi^n d_i^n - grad L(s_i),
+//   critic ascent (1/tau) sum_n grad V(s_i) d_i^n.
 #include "finerl/algo/acerac2020.hpp"
 
 #include "finerl/core/time_scaling.hpp"

@@ -2,10 +2,9 @@
 //   act:     a ~ N(mu(s), diag(exp(log_std))^2), state-independent log_std; the env gets clip(a, -1, 1)
 //   observe: the rollout stores (normalised) s, the raw a, r, s' (true next obs), terminated, episode end
 //   update:  V, V(s'), ln pi_old on the whole rollout in one batched pass; GAE(lambda); then `epochs` passes
-//   over
-//            random minibatches of the clipped surrogate (eq. 7) + clipped value loss, Adam with
-//            gradient-norm clipping; the iteration stops early when the minibatch approx KL exceeds 1.5
-//            target_kl (SB3).
+//            over random minibatches of the clipped surrogate (eq. 7) + clipped value loss, Adam with
+//            gradient-norm clipping; the iteration stops early when the minibatch approx KL exceeds
+//            1.5 target_kl (SB3).
 #include "finerl/algo/ppo.hpp"
 
 #include <algorithm>
