@@ -270,9 +270,12 @@ TEST(UR5Reacher, ForwardKinematicsMatchTheClosedFormOfTheTable) {
     const auto elbow = pan_to_world(a, 0.425 * std::cos(b), 0.13585 - 0.1197, 0.089159 - 0.425 * std::sin(b));
     const auto wr = pan_to_world(a, 0.425 * std::cos(b) + 0.39225 * std::cos(b + c), 0.13585 - 0.1197,
                                  0.089159 - 0.425 * std::sin(b) - 0.39225 * std::sin(b + c));
+    const auto ew = UR5Reacher::elbow_and_wrist(a, b, c);  // the task's own FK (its picture's markers)
     for (int k = 0; k < 3; ++k) {
       max_err = std::max(max_err, std::abs(d->xpos[3 * forearm + k] - elbow[static_cast<size_t>(k)]));
       max_err = std::max(max_err, std::abs(d->site_xpos[3 * wrist + k] - wr[static_cast<size_t>(k)]));
+      ASSERT_NEAR(ew[static_cast<size_t>(k)], elbow[static_cast<size_t>(k)], 1e-15);
+      ASSERT_NEAR(ew[static_cast<size_t>(k) + 3], wr[static_cast<size_t>(k)], 1e-15);
     }
     // The heights the goal rule uses are these.
     ASSERT_NEAR(d->xpos[3 * forearm + 2], UR5Reacher::elbow_height(b), 1e-12);
@@ -421,6 +424,30 @@ TEST(UR5Reacher, AGravityCompensatedJointSpaceControllerReachesSampledGoals) {
     reached += r.success ? 1 : 0;
   }
   EXPECT_EQ(reached, 5);
+}
+
+TEST(UR5Reacher, RendersTheArmWithGoalAndSubgoalMarkersWithoutTouchingTheState) {
+  UR5Reacher t;
+  t.reset(1);
+  t.step(std::vector<float>{1.0f, -1.0f, 0.5f});
+  const auto before = t.get_state();
+  Frame plain, marked;
+  if (!t.render(96, 72, {}, plain)) GTEST_SKIP() << "built without OSMesa";
+  const std::vector<std::vector<float>> subgoals = {{0.5f, -0.5f, 0.3f, 0, 0, 0}};
+  ASSERT_TRUE(t.render(96, 72, subgoals, marked));
+  EXPECT_EQ(marked.width, 96);
+  EXPECT_EQ(marked.height, 72);
+  ASSERT_EQ(marked.rgb.size(), 96u * 72u * 3u);
+  EXPECT_NE(std::count(plain.rgb.begin(), plain.rgb.end(), plain.rgb[0]),
+            static_cast<std::ptrdiff_t>(plain.rgb.size()));
+  EXPECT_NE(plain.rgb, marked.rgb);  // the subgoal's markers show
+  EXPECT_EQ(t.get_state(), before);
+  // The step after a picture is the step without one.
+  UR5Reacher u;
+  u.set_state(before);
+  t.step(std::vector<float>{0.3f, 0.3f, 0.3f});
+  u.step(std::vector<float>{0.3f, 0.3f, 0.3f});
+  EXPECT_EQ(t.get_state(), u.get_state());
 }
 
 TEST(UR5Reacher, StateRoundTripIsExactAndBadInputThrows) {

@@ -5,7 +5,8 @@
 // x, y +-0.06, z [-0.06, 0.485] (a capsule r 0.06 from z 0 to 0.425); forearm x, y +-0.058, z [-0.058, 0.431]
 // (a capsule r 0.058 from z 0 to 0.373). The top-level default class is named "all", as in the reference, so the
 // floor gets its contact parameters too. The wrist site (0, 0, 0.39225 in the forearm frame, where the
-// reference's removed wrist body sat) marks the point whose height the goal rule checks.
+// reference's removed wrist body sat) marks the point whose height the goal rule checks. The mocap marker bodies
+// (pictures only) come after the arm, so the arm's body ids are 1-4.
 #include "finerl/env/goal/ur5_reacher.hpp"
 
 namespace finerl::goal {
@@ -23,7 +24,7 @@ const char* ur5_reacher_mjcf() {
     <light name="light1" pos="0 -0.25 3" dir="0 0 -1" directional="true"/>
     <light name="light2" pos="0 0.25 3" dir="0 0 -1" directional="true"/>
     <camera name="track" pos="0 1.5 1" xyaxes="-1 0 0 0 -0.55 0.83"/>
-    <geom name="bottom_plane" type="plane" size="5 5 0.1" rgba="0.8 0.9 0.8 1"/>
+    <geom name="bottom_plane" type="plane" size="5 5 0.1" rgba="0.45 0.5 0.45 1"/>
     <body name="base_link" childclass="all" pos="0 0 0">
       <inertial pos="0 0 0" quat="0.5 0.5 -0.5 0.5" mass="4" diaginertia="0.0072 0.00443333 0.00443333"/>
       <geom name="c_base_link" type="box" pos="0 -0.018 0.009" size="0.074 0.092 0.012"/>
@@ -44,6 +45,16 @@ const char* ur5_reacher_mjcf() {
         </body>
       </body>
     </body>
+    <!-- Markers for pictures only (mocap bodies with sites: no mass, no contacts): the desired goal's elbow and wrist
+         (yellow, as in the reference) and those of up to three subgoals (magenta). -->
+    <body name="goal_elbow" mocap="true"><site type="box" size="0.04 0.04 0.04" rgba="1 1 0 0.5"/></body>
+    <body name="goal_wrist" mocap="true"><site type="box" size="0.04 0.04 0.04" rgba="1 1 0 0.5"/></body>
+    <body name="subgoal_0_elbow" mocap="true"><site type="box" size="0.03 0.03 0.03" rgba="1 0 1 0"/></body>
+    <body name="subgoal_0_wrist" mocap="true"><site type="box" size="0.03 0.03 0.03" rgba="1 0 1 0"/></body>
+    <body name="subgoal_1_elbow" mocap="true"><site type="box" size="0.03 0.03 0.03" rgba="1 0 1 0"/></body>
+    <body name="subgoal_1_wrist" mocap="true"><site type="box" size="0.03 0.03 0.03" rgba="1 0 1 0"/></body>
+    <body name="subgoal_2_elbow" mocap="true"><site type="box" size="0.03 0.03 0.03" rgba="1 0 1 0"/></body>
+    <body name="subgoal_2_wrist" mocap="true"><site type="box" size="0.03 0.03 0.03" rgba="1 0 1 0"/></body>
   </worldbody>
   <actuator>
     <general name="shoulder_pan_joint" joint="shoulder_pan_joint" ctrllimited="true" forcelimited="true"

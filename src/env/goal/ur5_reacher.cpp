@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../mujoco/render.hpp"
 #include "finerl/core/config.hpp"  // format_double
 #include "finerl/core/error.hpp"
 #include "finerl/core/rng.hpp"
@@ -68,6 +69,7 @@ UR5Reacher::UR5Reacher(int max_episode_steps) {
 }
 
 UR5Reacher::~UR5Reacher() {
+  renderer_.reset();  // needs the model
   if (d_) mj_deleteData(d_);
   if (m_) mj_deleteModel(m_);
 }
@@ -191,6 +193,39 @@ void UR5Reacher::set_state(std::span<const double> s) {
   k_ = static_cast<int64_t>(s[14]);
   std::copy(s.begin() + 15, s.begin() + 18, goal_.begin());
   write_obs();
+}
+
+std::array<double, 6> UR5Reacher::elbow_and_wrist(double q1, double q2, double q3) {
+  // In the pan frame: elbow (0.425 c2, 0.13585 - 0.1197, 0.089159 - 0.425 s2), wrist = elbow + 0.39225 (c23, 0, -s23).
+  const double y = 0.13585 - 0.1197;
+  const double ex = kUpperArm * std::cos(q2), ez = elbow_height(q2);
+  const double wx = ex + kForearm * std::cos(q2 + q3), wz = wrist_height(q2, q3);
+  const double c = std::cos(q1), s = std::sin(q1);
+  return {c * ex - s * y, s * ex + c * y, ez, c * wx - s * y, s * wx + c * y, wz};
+}
+
+bool UR5Reacher::render(int width, int height, std::span<const std::vector<float>> subgoals, Frame& out) {
+  if (!renderer_) renderer_ = std::make_unique<MujocoRenderer>();
+  // Mocap bodies, in MJCF order after the arm: goal elbow, goal wrist, then (elbow, wrist) of subgoals 0-2.
+  auto place = [&](int marker, const std::array<double, 6>& p) {
+    for (int k = 0; k < 3; ++k) {
+      d_->mocap_pos[3 * (2 * marker) + k] = p[static_cast<size_t>(k)];
+      d_->mocap_pos[3 * (2 * marker + 1) + k] = p[static_cast<size_t>(k) + 3];
+    }
+  };
+  place(0, elbow_and_wrist(goal_[0], goal_[1], goal_[2]));
+  const int first_site = m_->nsite - 6;  // the subgoal markers' sites are the last six
+  for (int i = 0; i < 3; ++i) {
+    const bool shown =
+        static_cast<size_t>(i) < subgoals.size() && subgoals[static_cast<size_t>(i)].size() >= 3;
+    if (shown) {
+      const auto& g = subgoals[static_cast<size_t>(i)];
+      place(1 + i, elbow_and_wrist(g[0], g[1], g[2]));
+    }
+    for (int j = 0; j < 2; ++j) m_->site_rgba[4 * (first_site + 2 * i + j) + 3] = shown ? 0.6f : 0.0f;
+  }
+  mj_kinematics(m_, d_);  // marker poses (the arm's are unchanged: same qpos)
+  return renderer_->render(m_, d_, width, height, out);
 }
 
 }  // namespace finerl::goal

@@ -14,12 +14,18 @@
 // q3_elbow (1-D each: bound(q_i) = sign(q_i) (|q_i| mod 2 pi)); success iff every |bound(q_i) - goal_i| <=
 // 10 deg. Subgoal keys: the goal keys plus qd1_shoulder_pan, qd2_shoulder_lift, qd3_elbow = clip(qd_i, -4, 4);
 // space [-2 pi, 2 pi]^3 x [-4, 4]^3; default thresholds 10 deg and 2.0 per key (the HiTS configs).
+// Not copyable (it owns its mjModel/mjData).
 #include <mujoco/mujoco.h>
 
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "finerl/env/goal/goal_task.hpp"
+
+namespace finerl {
+class MujocoRenderer;  // src/env/mujoco/render.hpp
+}
 
 namespace finerl::goal {
 
@@ -45,7 +51,12 @@ class UR5Reacher final : public GoalTask {
   // [tag, qpos (3), qvel (3), ctrl (3), time, qacc_warmstart (3), k, goal (3)]: continues bit for bit.
   std::vector<double> get_state() const override;
   void set_state(std::span<const double> state) override;
+  // The arm (OSMesa, the model's "track" camera), the desired goal's elbow and wrist as yellow boxes and those of
+  // up to three subgoals as magenta ones (as the reference shows them). False when built without OSMesa.
+  bool render(int width, int height, std::span<const std::vector<float>> subgoals, Frame& out) override;
 
+  // World positions of the elbow (forearm origin) and the wrist point at joint angles q (the closed-form FK).
+  static std::array<double, 6> elbow_and_wrist(double q1, double q2, double q3);
   // The reference's angle map: sign(x) (|x| mod 2 pi), in (-2 pi, 2 pi).
   static double bound(double x);
   // Heights of the elbow and the wrist at joint angles (q2, q3) (the reference's goal-rejection FK).
@@ -66,6 +77,7 @@ class UR5Reacher final : public GoalTask {
   std::array<double, 3> goal_{};
   std::array<float, 6> obs_{};
   std::array<float, 3> desired_{}, achieved_{};
+  std::unique_ptr<MujocoRenderer> renderer_;
 };
 
 // The embedded MJCF of UR5Reacher (src/env/goal/ur5_model.cpp).
