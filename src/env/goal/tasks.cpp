@@ -35,7 +35,7 @@ const std::vector<GoalTaskEntry>& goal_task_registry() {
        [](const EnvOptions& o) { return std::make_unique<PendulumHAC>(o.max_episode_steps); }},
       {"Platforms",
        {"Platforms-v1"},
-       "goal task: ride two lifts up; obs 15, act 1, dt 0.01666666666666667 s, 500 steps (ASRD Platforms-v1)",
+       "goal task: ride two lifts; obs 15, act 1, dt 0.01666666666666667 s, 500 steps (ASRD Platforms-v1)",
        [](const EnvOptions& o) { return std::make_unique<Platforms>(o.max_episode_steps); }},
       // Platforms with platform 1's velocity law corrected (omega2, the rate of its position law); finerl's
       // variant, not a reference task (docs/envs-goal.md).
