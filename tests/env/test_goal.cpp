@@ -199,5 +199,26 @@ TEST(Drawbridge, RendersTheGoalAndSubgoals) {
   EXPECT_THROW(t.render(4, 4, {}, plain), UsageError);
 }
 
+// Every goal task draws itself headless, and a subgoal changes the picture.
+TEST(GoalTasks, EveryTaskRendersItsGoalAndSubgoals) {
+  for (const auto& entry : goal_task_registry()) {
+    SCOPED_TRACE(entry.name);
+    auto task = entry.make({});
+    task->reset(3);
+    for (int i = 0; i < 5; ++i) task->step(std::vector<float>(task->spec().action.dim(), 0.0f));
+    Frame plain, marked;
+    ASSERT_TRUE(task->render(320, 240, {}, plain));
+    ASSERT_EQ(plain.rgb.size(), 320u * 240 * 3);
+    // A subgoal away from the current state: the middle of the subgoal space.
+    const Box& sb = task->spec().subgoal_bounds;
+    std::vector<float> sg(sb.dim());
+    for (size_t k = 0; k < sg.size(); ++k)
+      sg[k] = 0.5f * (sb.low[k] + sb.high[k]) + 0.25f * (sb.high[k] - sb.low[k]);
+    const std::vector<std::vector<float>> subgoals = {sg};
+    ASSERT_TRUE(task->render(320, 240, subgoals, marked));
+    EXPECT_NE(plain.rgb, marked.rgb);
+  }
+}
+
 }  // namespace
 }  // namespace finerl::goal

@@ -40,6 +40,9 @@ class PendulumHAC final : public GoalTask {
   // (q, qd, ctrl, k, goal angle, goal velocity)
   std::vector<double> get_state() const override;
   void set_state(std::span<const double> state) override;
+  // A 2-D side view: the pole at its angle, the desired goal as a green pole (with an arrow for its velocity), and
+  // each subgoal (layout angle, velocity) as a translucent orange pole.
+  bool render(int width, int height, std::span<const std::vector<float>> subgoals, Frame& out) override;
 
   // One MuJoCo Euler substep of 2 ms under control u (clamped to [-2, 2]).
   static void substep(double& q, double& qd, double u);

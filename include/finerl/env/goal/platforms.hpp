@@ -68,6 +68,10 @@ class Platforms final : public GoalTask {
   // world: then only the bodies are exact, and restored_exactly() is false.
   std::vector<double> get_state() const override;
   void set_state(std::span<const double> state) override;
+  // A 2-D side view: walls, ground, pit and upper level, the trigger (lit while active), both platforms, the
+  // ball, the goal disc (radius 0.05), and each subgoal (layout position, velocity) as an orange ring with a
+  // velocity arrow.
+  bool render(int width, int height, std::span<const std::vector<float>> subgoals, Frame& out) override;
 
   // The platforms' laws (positions of their centres, m; velocities, m/s), in the reference's arithmetic.
   static double platform0_y(double t);
