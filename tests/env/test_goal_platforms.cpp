@@ -173,6 +173,25 @@ TEST(Platforms, TheTriggerStartsPlatformOneWhosePathFollowsItsLaw) {
   }
 }
 
+// A ball parked on the trigger: it expires after 189 steps (tau >= 188.5) and fires again in the same update.
+TEST(Platforms, ATriggerThatExpiresUnderTheBallFiresAgainAtOnce) {
+  Platforms t;
+  t.reset(0);
+  int fired = -1, refired = -1;
+  for (int n = 1; n <= 450 && refired < 0; ++n) {
+    const auto o = t.observation();
+    push(t, ScriptedPolicy::hold(0.0, o[kX], o[kVx]));
+    if (fired < 0 && t.trigger_active()) fired = n;
+    if (fired > 0 && n > fired && t.trigger_time() == 0.0) refired = n;
+    if (fired > 0) {
+      ASSERT_TRUE(t.trigger_active()) << "step " << n;
+    }
+  }
+  ASSERT_GT(fired, 0);
+  EXPECT_EQ(refired - fired, 189);
+  EXPECT_LT(std::abs(t.ball().x), 0.05);
+}
+
 TEST(Platforms, AScriptedPolicyRidesBothPlatformsToTheGoal) {
   for (bool fixed : {false, true}) {
     for (uint64_t seed = 0; seed < 4; ++seed) {
