@@ -34,7 +34,8 @@ std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& c
 AgentFactoryEntry find_agent(const std::string& name);
 std::vector<AgentFactoryEntry> list_agents();
 
-// Entries each agent family contributes (src/algo/*_registry.cpp).
+// Entries each agent family contributes (src/algo/acer/acer_registry.cpp, src/algo/baselines/baseline_registry.cpp,
+// src/algo/random_agent.cpp).
 std::vector<AgentFactoryEntry> reference_agents();    // random
 std::vector<AgentFactoryEntry> acer_family_agents();  // acer, acer-n, acerac, acerac2020, susacer
 std::vector<AgentFactoryEntry> baseline_agents();     // sac, td3, ppo, cdau
