@@ -16,7 +16,7 @@ const CommandRegistrar reg{{"list", "List registered envs, algorithms or presets
                               return std::function<int()>([what] {
                                 if (*what == "envs") {
                                   for (const auto& e : env_registry())
-                                    std::printf("%-12s %s\n", e.name.c_str(), e.description.c_str());
+                                    std::printf("%-14s %s\n", e.name.c_str(), e.description.c_str());
                                 } else if (*what == "algos") {
                                   for (const auto& a : list_agents())
                                     std::printf("%-12s %s\n", a.name.c_str(), a.description.c_str());

@@ -37,12 +37,12 @@ help_has report --no-plots off
 
 # finerl list envs: one line per env, its name and a description ending in its spec.
 envs=$("$FINERL" list envs)
-for e in Ant HalfCheetah Hopper Pendulum Walker2d; do
-  if grep -Eq "^$e +[^ ].*; obs [0-9]+, act [0-9]+, dt [0-9.]+ s, [0-9]+ steps \(Gymnasium $e-v[0-9]\)$" <<< "$envs"; then
+for e in Ant HalfCheetah Hopper Pendulum Walker2d Drawbridge PendulumHAC Platforms PlatformsFixed UR5Reacher; do
+  if grep -Eq "^$e +[^ ].*; obs [0-9]+, act [0-9]+, dt [0-9.]+ s, [0-9]+ steps \((Gymnasium|ASRD) [A-Za-z0-9]+-v[0-9]\)$" <<< "$envs"; then
     echo "ok: list envs describes $e"
   else echo "FAIL: list envs has no description line for $e: $envs"; fail=1; fi
 done
-[ "$(grep -c . <<< "$envs")" = 5 ] || { echo "FAIL: list envs: $envs"; fail=1; }
+[ "$(grep -c . <<< "$envs")" = 10 ] || { echo "FAIL: list envs: $envs"; fail=1; }
 
 # eval and render print returns with the same precision (two decimals).
 two_dp='^returns: \[-?[0-9]+\.[0-9]{2}(, -?[0-9]+\.[0-9]{2})*\]$'
