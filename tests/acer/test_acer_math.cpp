@@ -524,8 +524,10 @@ TEST(TimeDivisorScaling, AcerFamilyConfigsScaleEveryRuleFromExplicitBaseValues) 
     {
       Config c = base_config("acer");
       c.set("acer.lambda", "0.8");
+      c.set("acer.max_len", "12");
       const auto cfg = AcerConfig::from(c, spec);
       expect_common_scaled(cfg.common, d, 0.97, 5000, 700, 2);
+      EXPECT_EQ(cfg.max_len, 12 * d) << "d " << d;  // a base length, like every ACER-family length
       EXPECT_NEAR(cfg.lambda, 1.0 - (1.0 - 0.8) / d, 1e-15) << "d " << d;  // lambda_d (TNNLS Table II)
       EXPECT_EQ(cfg.common.batch_size, 16);
     }

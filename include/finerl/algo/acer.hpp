@@ -11,7 +11,8 @@ namespace finerl::acer {
 struct AcerConfig {
   CommonConfig common;
   double lambda = 0.9;  // per step: lambda_d = 1 - (1 - lambda) / d of the base value
-  int64_t max_len = 0;  // cap on the trajectory length (0 = auto: 1 + ceil(10 / (1 - lambda_d)))
+  int64_t max_len =
+      0;  // cap on the trajectory length, base steps x d (0 = auto: 1 + ceil(10 / (1 - lambda_d)))
   static AcerConfig from(const Config& c, const EnvSpec& spec);
 };
 

@@ -22,7 +22,7 @@ AcerConfig AcerConfig::from(const Config& c, const EnvSpec& spec) {
   const AcerConfig d;
   AcerConfig r{.common = CommonConfig::from(c, "acer", defaults, spec)};
   r.lambda = ts.lambda(c.get_double("acer.lambda", d.lambda, Range::half_open(0.0, 1.0)));
-  r.max_len = c.get_int("acer.max_len", d.max_len, Range::non_negative());
+  r.max_len = ts.steps(c.get_int("acer.max_len", d.max_len, Range::non_negative()));  // base steps, x d
   return r;
 }
 
