@@ -128,41 +128,37 @@ void BM_Render(benchmark::State& state) {
   state.SetLabel(std::string(task_name(task)) + " " + std::to_string(w) + "x" + std::to_string(h));
 }
 
+// Steps `sim` (a GoalTask or an Env: both have reset(seed) and step(action) returning terminated/truncated) with
+// the fixed action table, resetting at its own episode ends.
+template <class Sim>
+void step_goal_task(benchmark::State& state, Sim& sim, size_t act_dim, const std::string& label) {
+  const auto actions = action_table(act_dim);
+  uint64_t seed = 0;
+  int k = 0;
+  bool done = true;
+  for (auto _ : state) {
+    if (done) sim.reset(seed++);
+    const auto r = sim.step(actions[k]);
+    done = r.terminated || r.truncated;
+    k = (k + 1) % kSegment;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(label);
+}
+
 // A goal task stepped directly (GoalTask::step, no wrappers), resetting at its own episode ends (Platforms
 // rebuilds its Box2D world at each reset: included). Indexed by the goal-task registry.
 void BM_GoalTaskStep(benchmark::State& state) {
   const auto& entry = finerl::goal::goal_task_registry().at(static_cast<size_t>(state.range(0)));
   auto task = finerl::goal::make_goal_task(entry.name);
-  const auto actions = action_table(task->spec().action.dim());
-  uint64_t seed = 0;
-  int k = 0;
-  bool done = true;
-  for (auto _ : state) {
-    if (done) task->reset(seed++);
-    const auto r = task->step(actions[k]);
-    done = r.terminated || r.truncated;
-    k = (k + 1) % kSegment;
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.SetLabel(entry.name);
+  step_goal_task(state, *task, task->spec().action.dim(), entry.name);
 }
 
 // The same task through make_env: FlatGoalEnv ([goal, observation], success info) and the standard wrappers.
 void BM_GoalMakeEnvStep(benchmark::State& state) {
   const auto& entry = finerl::goal::goal_task_registry().at(static_cast<size_t>(state.range(0)));
   auto env = finerl::make_env(entry.name);
-  const auto actions = action_table(env->spec().action.dim());
-  uint64_t seed = 0;
-  int k = 0;
-  bool done = true;
-  for (auto _ : state) {
-    if (done) env->reset(seed++);
-    const auto r = env->step(actions[k]);
-    done = r.terminated || r.truncated;
-    k = (k + 1) % kSegment;
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.SetLabel(entry.name);
+  step_goal_task(state, *env, env->spec().action.dim(), entry.name);
 }
 
 void goal_task_args(benchmark::internal::Benchmark* b) {
