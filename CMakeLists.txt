@@ -25,6 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(BLAS REQUIRED)  # the flat-buffer MLP engine calls CBLAS directly (OpenBLAS at run time)
 
 # Layers, bottom to top (arrows point down only; see docs/architecture.md).
 add_subdirectory(src/core)

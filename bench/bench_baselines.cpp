@@ -72,7 +72,7 @@ void BM_SacUpdate(benchmark::State& st) {
   st.counters["MFLOP"] = flops / 1e6;
   st.counters["GFLOP/s"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_SacUpdate)->Arg(256)->Arg(64)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SacUpdate)->Arg(256)->Arg(64)->Arg(32)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_UpdateOther(benchmark::State& st, const std::string& algo) {
   const auto spec = synthetic_spec(27, 8);
@@ -106,14 +106,18 @@ void BM_SacActBatch1(benchmark::State& st) {
   Config c;
   c.set("sac.buffer_size", "1000");
   c.set("sac.learning_starts", "0");
+  c.set_list("sac.hidden", {std::to_string(st.range(0)), std::to_string(st.range(0))});
   auto agent = make_agent("sac", AgentContext{spec, c, 0});
+  fill(*agent, spec, 300);
+  agent->update();  // past the uniform warm-up: act() runs the network
   std::vector<float> o(27, 0.1f), a(8);
   for (auto _ : st) {
-    agent->act(o, true, a);
+    agent->act(o, st.range(1) != 0, a);
     benchmark::DoNotOptimize(a.data());
   }
 }
-BENCHMARK(BM_SacActBatch1)->Unit(benchmark::kMicrosecond);
+// Batch-1 acting after the first update (the network runs): {hidden width, explore}.
+BENCHMARK(BM_SacActBatch1)->Args({256, 1})->Args({256, 0})->Args({64, 1})->Unit(benchmark::kMicrosecond);
 
 void BM_Sgemm(benchmark::State& st) {
   const int64_t m = st.range(0), k = 256, n = 256;

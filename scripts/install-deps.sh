@@ -4,6 +4,7 @@ set -euo pipefail
 PKGS=(
   cmake g++ make pkg-config clang-format
   libtorch-dev libopenblas0-pthread          # OpenBLAS: without it LibTorch falls back to reference BLAS (20x slower)
+  libblas-dev                                # CBLAS header and link library (the flat-buffer MLP engine)
   libmujoco-dev libqhull-dev libgl-dev       # qhull + GL: Debian's mujocoConfig.cmake needs them
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "finerl/nn/flat_params.hpp"
 #include "finerl/nn/io.hpp"
 
 namespace finerl::nn {
@@ -36,6 +37,18 @@ StateFields& StateFields::optimizer(const std::string& key, torch::optim::Optimi
   return add(
       key, [&opt](Archive& ar, const std::string& k) { save_optimizer(ar, k, opt); },
       [&opt](const Archive& ar, const std::string& k) { load_optimizer(ar, k, opt); });
+}
+
+StateFields& StateFields::adam(const std::string& key, torch::nn::Module& m, DenseAdam& opt) {
+  return add(
+      key, [&m, &opt](Archive& ar, const std::string& k) { save_dense_adam(ar, k, m.parameters(), opt); },
+      [&m, &opt](const Archive& ar, const std::string& k) { load_dense_adam(ar, k, m.parameters(), opt); });
+}
+
+StateFields& StateFields::adam(const std::string& key, torch::Tensor& param, DenseAdam& opt) {
+  return add(
+      key, [&param, &opt](Archive& ar, const std::string& k) { save_dense_adam(ar, k, {param}, opt); },
+      [&param, &opt](const Archive& ar, const std::string& k) { load_dense_adam(ar, k, {param}, opt); });
 }
 
 StateFields& StateFields::rng(const std::string& key, Rng& r) {

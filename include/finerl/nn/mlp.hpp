@@ -10,13 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "finerl/nn/activation.hpp"
+
 namespace finerl::nn {
-
-enum class Activation { Tanh, ReLU };
-enum class Init { Normc, TorchDefault };
-
-Activation parse_activation(const std::string& s);  // "tanh" | "relu"; ConfigError otherwise
-Init parse_init(const std::string& s);              // "normc" | "torch"; ConfigError otherwise
 
 struct MlpSpec {
   int64_t in = 0;

@@ -6,7 +6,7 @@
 //          .rng("agent/rng/explore", explore_).object("agent/replay", replay_).value("agent/steps", steps_);
 //
 // Kinds: network (parameters and buffers, shape-checked), tensor (copied in place, so optimisers keep their
-// handle), optimiser state, finerl Rng stream, torch generator, any object with save(ar, prefix) /
+// handle), optimiser state (torch's or a flat-buffer DenseAdam's, in one format), finerl Rng stream, torch generator, any object with save(ar, prefix) /
 // load(ar, prefix) (replay buffer, noise processes, normalisers), trivially copyable value, flag (one byte),
 // vector (fixed size by default: a checkpoint of another size is an error). The referenced members must
 // outlive the list (agents build it once in their constructor). Keys must be unique.
@@ -22,6 +22,7 @@
 
 #include "finerl/core/archive.hpp"
 #include "finerl/core/rng.hpp"
+#include "finerl/nn/dense_mlp.hpp"
 
 namespace finerl::nn {
 
@@ -35,6 +36,10 @@ class StateFields {
   StateFields& module(const std::string& key, torch::nn::Module& m);
   StateFields& tensor(const std::string& key, torch::Tensor& t);
   StateFields& optimizer(const std::string& key, torch::optim::Optimizer& opt);
+  // A flat-buffer Adam over the (flattened) parameters of `m`, stored in torch::optim::Adam's format
+  // (nn/flat_params.hpp), so the key holds the same kind of record whichever engine trains the module.
+  StateFields& adam(const std::string& key, torch::nn::Module& m, DenseAdam& opt);
+  StateFields& adam(const std::string& key, torch::Tensor& param, DenseAdam& opt);
   StateFields& rng(const std::string& key, Rng& r);
   StateFields& generator(const std::string& key, at::Generator& g);
   StateFields& flag(const std::string& key, bool& b);

@@ -8,10 +8,13 @@
 //            5. Polyak: Q' <- (1 - tau) Q' + tau Q
 #include "finerl/algo/sac.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "finerl/algo/sac_agent.hpp"
 #include "finerl/algo/step_record.hpp"
+#include "finerl/core/error.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/nn/distributions.hpp"
 #include "finerl/nn/io.hpp"
@@ -51,6 +54,39 @@ SacConfig SacConfig::from(const Config& c, const EnvSpec& spec) {
   return r;
 }
 
+// The update's buffers, sized for the configured batch once (nothing below allocates after the first update).
+struct SacAgent::Workspace {
+  explicit Workspace(int64_t batch, int64_t obs, int64_t act_dim)
+      : eps(batch * act_dim),
+        eps_next(batch * act_dim),
+        pi_action(batch * act_dim),
+        pi_std(batch * act_dim),
+        pi_log_prob(batch),
+        next_action(batch * act_dim),
+        next_log_prob(batch),
+        target(batch),
+        sa(batch * (obs + act_dim)),
+        next_sa(batch * (obs + act_dim)),
+        pi_sa(batch * (obs + act_dim)),
+        dq1(batch),
+        dq2(batch),
+        dx1(batch * (obs + act_dim)),
+        dx2(batch * (obs + act_dim)),
+        d_actor_out(batch * 2 * act_dim),
+        eps_tensor(torch::from_blob(eps.data(), {batch * act_dim})),
+        eps_next_tensor(torch::from_blob(eps_next.data(), {batch * act_dim})) {}
+  std::vector<float> eps, eps_next;                   // N(0, 1) noise of the two reparameterised samples
+  std::vector<float> pi_action, pi_std, pi_log_prob;  // a~ = tanh(mu + sigma eps) at s, sigma, ln pi(a~|s)
+  std::vector<float> next_action, next_log_prob;      // a' ~ pi(.|s'), ln pi(a'|s')
+  std::vector<float> target;                          // y
+  std::vector<float> sa, next_sa, pi_sa;              // critic inputs [s, a], [s', a'], [s, a~]
+  std::vector<float> dq1, dq2, dx1, dx2, d_actor_out;
+  nn::DenseTape actor, actor_next, act, q1, q2, q1_target, q2_target, q1_pi, q2_pi;
+  torch::Tensor eps_tensor, eps_next_tensor;  // views of eps, eps_next (drawn from the agent's generator)
+};
+
+SacAgent::~SacAgent() = default;
+
 SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
     : cfg_(cfg),
       obs_dim_(static_cast<int64_t>(spec.observation.dim())),
@@ -58,7 +94,7 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
       gen_(nn::make_generator(Rng::derive(seed, "sac/torch").next_u64())),
       replay_(ReplaySpec{cfg.buffer_size, static_cast<int>(spec.observation.dim()),
                          static_cast<int>(spec.action.dim())}),
-      obs_row_(obs_dim_) {
+      ws_(std::make_unique<Workspace>(cfg.batch_size, obs_dim_, act_dim_)) {
   nn::MlpSpec a;
   a.in = obs_dim_;
   a.hidden = cfg_.actor_hidden;
@@ -76,27 +112,32 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
   critic_target_ = baseline::TwinQ(q, gen_);
   nn::hard_update(*critic_target_, *critic_);
   set_requires_grad(*critic_target_, false);
-  log_alpha_ = torch::full({1}, std::log(cfg_.alpha)).requires_grad_(cfg_.auto_alpha);
-  actor_opt_ = nn::make_adam(actor_->parameters(), {cfg_.actor_lr, 0.9, 0.999, cfg_.adam_eps});
-  critic_opt_ = nn::make_adam(critic_->parameters(), {cfg_.critic_lr, 0.9, 0.999, cfg_.adam_eps});
-  alpha_opt_ = nn::make_adam({log_alpha_}, {cfg_.alpha_lr, 0.9, 0.999, cfg_.adam_eps});
+  log_alpha_ = torch::full({1}, std::log(cfg_.alpha));
+
+  auto ints = [](const std::vector<int64_t>& v) { return std::vector<int>(v.begin(), v.end()); };
+  actor_net_ = nn::DenseMlp({static_cast<int>(obs_dim_), ints(cfg_.actor_hidden),
+                             static_cast<int>(2 * act_dim_), nn::Activation::ReLU});
+  q_net_ = nn::DenseMlp(
+      {static_cast<int>(obs_dim_ + act_dim_), ints(cfg_.critic_hidden), 1, nn::Activation::ReLU});
+  actor_params_ = nn::FlatParams(*actor_, actor_net_.tensor_sizes());
+  critic_params_ = nn::FlatParams(*critic_, nn::repeat_layout(q_net_.tensor_sizes(), 2));
+  target_params_ = nn::FlatParams(*critic_target_, nn::repeat_layout(q_net_.tensor_sizes(), 2));
+  actor_grad_.assign(actor_params_.size(), 0.0f);
+  critic_grad_.assign(critic_params_.size(), 0.0f);
+  actor_opt_ = nn::DenseAdam(actor_params_.size(), {cfg_.actor_lr, 0.9, 0.999, cfg_.adam_eps});
+  critic_opt_ = nn::DenseAdam(critic_params_.size(), {cfg_.critic_lr, 0.9, 0.999, cfg_.adam_eps});
+  alpha_opt_ = nn::DenseAdam(1, {cfg_.alpha_lr, 0.9, 0.999, cfg_.adam_eps});
+
   state_.explore = Rng::derive(seed, "sac/explore");
   state_.replay = Rng::derive(seed, "sac/replay");
   fields_.module("agent/actor", *actor_)
       .module("agent/critic", *critic_)
       .module("agent/critic_target", *critic_target_)
       .tensor("agent/log_alpha", log_alpha_)
-      .optimizer("agent/opt/actor", *actor_opt_)
-      .optimizer("agent/opt/critic", *critic_opt_)
-      .optimizer("agent/opt/alpha", *alpha_opt_);
+      .adam("agent/opt/actor", *actor_, actor_opt_)
+      .adam("agent/opt/critic", *critic_, critic_opt_)
+      .adam("agent/opt/alpha", log_alpha_, alpha_opt_);
   baseline::add_off_policy_fields(fields_, state_, replay_, gen_);
-}
-
-std::pair<torch::Tensor, torch::Tensor> SacAgent::mean_log_std(const torch::Tensor& obs) {
-  auto out = actor_->forward(obs);
-  auto mean = out.narrow(1, 0, act_dim_);
-  auto log_std = out.narrow(1, act_dim_, act_dim_).clamp(cfg_.log_std_min, cfg_.log_std_max);
-  return {mean, log_std};
 }
 
 void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
@@ -110,9 +151,10 @@ void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
       return;
     }
   }
-  torch::InferenceMode guard;
-  const auto out = actor_->forward(obs_row_.set(obs));  // [1, 2A] = [mean, log_std]
-  const float* p = out.data_ptr<float>();
+  if (static_cast<int64_t>(obs.size()) != obs_dim_)
+    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
+                     std::to_string(obs_dim_));
+  const float* p = actor_net_.forward(actor_params_.data(), obs.data(), 1, ws_->act);  // [mean, log_std]
   for (int64_t i = 0; i < act_dim_; ++i) {
     double u = p[i];
     if (explore) {
@@ -129,59 +171,169 @@ void SacAgent::observe(const Transition& t) {
   ++state_.steps;
 }
 
+namespace {
+
+constexpr double kLog2 = 0.69314718055994530942;
+
+// a = tanh(mu + sigma eps), ln pi(a|s) = sum_i [N(eps_i) - ln sigma_i - ln(1 - a_i^2)] (SAC eq. 21), from the
+// actor's output [mean, log_std] rows; log_std clamped to [lo, hi]. sigma is stored when `std_out` is given.
+void tanh_gaussian_rows(const float* out, const float* eps, int64_t batch, int64_t act, float lo, float hi,
+                        float* action, float* log_prob, float* std_out) {
+  const float c = static_cast<float>(0.5 * nn::kLog2Pi), ln2 = static_cast<float>(kLog2);
+  for (int64_t b = 0; b < batch; ++b) {
+    const float* row = out + b * 2 * act;
+    float lp = 0.0f;
+    for (int64_t i = 0; i < act; ++i) {
+      const float log_std = std::clamp(row[act + i], lo, hi);
+      const float sigma = std::exp(log_std);
+      const float e = eps[b * act + i];
+      const float u = row[i] + sigma * e;
+      // One exp for both tanh(u) and ln(1 - tanh(u)^2) = 2 (ln 2 - |u| - ln(1 + exp(-2|u|))).
+      const float t = std::exp(-2.0f * std::fabs(u));
+      action[b * act + i] = std::copysign((1.0f - t) / (1.0f + t), u);
+      if (std_out != nullptr) std_out[b * act + i] = sigma;
+      lp += -0.5f * e * e - log_std - c -
+            2.0f * (ln2 - std::fabs(u) - std::log(1.0f + t));  // logf: glibc's log1pf is 5x slower
+    }
+    log_prob[b] = lp;
+  }
+}
+
+// Rows [s, a] of a critic input.
+void join_rows(const float* s, const float* a, int64_t batch, int64_t obs, int64_t act, float* out) {
+  for (int64_t b = 0; b < batch; ++b) {
+    std::memcpy(out + b * (obs + act), s + b * obs, sizeof(float) * obs);
+    std::memcpy(out + b * (obs + act) + obs, a + b * act, sizeof(float) * act);
+  }
+}
+
+double sigmoid(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
+// ln sigmoid(h), stable.
+double log_sigmoid(double h) {
+  return h < 0.0 ? h - std::log1p(std::exp(h)) : -std::log1p(std::exp(-h));
+}
+
+}  // namespace
+
 UpdateStats SacAgent::update() {
   UpdateStats stats;
   if (!replay_.can_sample()) return stats;
-  replay_.sample_transitions(cfg_.batch_size, state_.replay, batch_);
-  const auto b = baseline::as_tensors(batch_, obs_dim_, act_dim_);
+  Workspace& w = *ws_;
+  const int64_t B = cfg_.batch_size, O = obs_dim_, A = act_dim_, S = O + A;
+  replay_.sample_transitions(static_cast<int>(B), state_.replay, batch_);
+  const float* obs = batch_.obs.data();
+  const float* next_obs = batch_.next_obs.data();
+  const int batch = static_cast<int>(B);
+  const bool negative = cfg_.negative_critic;
+  const size_t q_size = q_net_.size();
+  auto head = [negative](float h) { return negative ? static_cast<float>(log_sigmoid(h)) : h; };
+  // dq/dh of the head: 1, or sigmoid(-h) for Q = ln sigmoid(h).
+  auto head_grad = [negative](float h) { return negative ? static_cast<float>(sigmoid(-h)) : 1.0f; };
+  const float log_std_lo = static_cast<float>(cfg_.log_std_min),
+              log_std_hi = static_cast<float>(cfg_.log_std_max);
 
-  // 1. Reparameterised action at s.
-  auto [mean, log_std] = mean_log_std(b.obs);
-  const auto pi = nn::tanh_gaussian_sample(mean, log_std, gen_);
+  // 1. Reparameterised action a~ at s (noise drawn first, as before the engine moved: same stream order).
+  w.eps_tensor.normal_(0.0, 1.0, gen_);
+  const float* out = actor_net_.forward(actor_params_.data(), obs, batch, w.actor);
+  tanh_gaussian_rows(out, w.eps.data(), B, A, log_std_lo, log_std_hi, w.pi_action.data(),
+                     w.pi_log_prob.data(), w.pi_std.data());
 
-  // 2. Temperature (eq. 18), before the critic as in SB3.
+  // 2. Temperature (eq. 18), before the critic as in SB3: dJ/d ln alpha = -E[ln pi(a~|s) + H_target].
+  float* log_alpha = log_alpha_.data_ptr<float>();
   if (cfg_.auto_alpha) {
-    const auto alpha_loss = -(log_alpha_ * (pi.log_prob.detach() + cfg_.target_entropy)).mean();
-    alpha_opt_->zero_grad();
-    alpha_loss.backward();
-    alpha_opt_->step();
-    stats.add("alpha_loss", alpha_loss.item<double>());
+    double mean = 0.0;
+    for (int64_t b = 0; b < B; ++b) mean += w.pi_log_prob[b] + cfg_.target_entropy;
+    mean /= static_cast<double>(B);
+    stats.add("alpha_loss", -static_cast<double>(*log_alpha) * mean);
+    const float grad = static_cast<float>(-mean);
+    alpha_opt_.step({log_alpha, 1}, {&grad, 1});
   }
-  const auto alpha = log_alpha_.detach().exp();
+  const float alpha = std::exp(*log_alpha);
 
   // 3. Critics (eq. 5) against the soft target of the target critics.
-  torch::Tensor y;
-  {
-    torch::NoGradGuard no_grad;
-    auto [next_mean, next_log_std] = mean_log_std(b.next_obs);
-    const auto next = nn::tanh_gaussian_sample(next_mean, next_log_std, gen_);
-    const auto soft_q = critic_target_->min_q(b.next_obs, next.action) - alpha * next.log_prob;
-    y = cfg_.reward_scale * b.reward + (1.0 - b.terminal) * cfg_.gamma * soft_q;
+  w.eps_next_tensor.normal_(0.0, 1.0, gen_);
+  const float* next_out = actor_net_.forward(actor_params_.data(), next_obs, batch, w.actor_next);
+  tanh_gaussian_rows(next_out, w.eps_next.data(), B, A, log_std_lo, log_std_hi, w.next_action.data(),
+                     w.next_log_prob.data(), nullptr);
+  join_rows(next_obs, w.next_action.data(), B, O, A, w.next_sa.data());
+  const float* tq1 = q_net_.forward(target_params_.data(), w.next_sa.data(), batch, w.q1_target);
+  const float* tq2 = q_net_.forward(target_params_.data() + q_size, w.next_sa.data(), batch, w.q2_target);
+  const float gamma = static_cast<float>(cfg_.gamma), reward_scale = static_cast<float>(cfg_.reward_scale);
+  for (int64_t b = 0; b < B; ++b) {
+    const float soft_q = std::min(head(tq1[b]), head(tq2[b])) - alpha * w.next_log_prob[b];
+    w.target[b] = reward_scale * batch_.reward[b] + (1.0f - batch_.terminal[b]) * gamma * soft_q;
   }
-  auto [q1, q2] = critic_->forward(b.obs, b.action);
-  const auto critic_loss = 0.5 * (torch::mse_loss(q1, y) + torch::mse_loss(q2, y));
-  critic_opt_->zero_grad();
-  critic_loss.backward();
-  critic_opt_->step();
+  join_rows(obs, batch_.action.data(), B, O, A, w.sa.data());
+  const float* h1 = q_net_.forward(critic_params_.data(), w.sa.data(), batch, w.q1);
+  const float* h2 = q_net_.forward(critic_params_.data() + q_size, w.sa.data(), batch, w.q2);
+  // J(Q) = 1/2 [mean (Q1 - y)^2 + mean (Q2 - y)^2]: dJ/dQk = (Qk - y) / B.
+  double se1 = 0.0, se2 = 0.0, q_sum = 0.0;
+  for (int64_t b = 0; b < B; ++b) {
+    const float q1 = head(h1[b]), q2 = head(h2[b]);
+    const float e1 = q1 - w.target[b], e2 = q2 - w.target[b];
+    se1 += static_cast<double>(e1) * e1;
+    se2 += static_cast<double>(e2) * e2;
+    q_sum += q1;
+    w.dq1[b] = e1 / static_cast<float>(B) * head_grad(h1[b]);
+    w.dq2[b] = e2 / static_cast<float>(B) * head_grad(h2[b]);
+  }
+  const double critic_loss = 0.5 * (se1 + se2) / static_cast<double>(B);
+  std::fill(critic_grad_.begin(), critic_grad_.end(), 0.0f);
+  q_net_.backward(critic_params_.data(), w.q1, w.dq1.data(), critic_grad_.data(), nullptr);
+  q_net_.backward(critic_params_.data() + q_size, w.q2, w.dq2.data(), critic_grad_.data() + q_size, nullptr);
+  critic_opt_.step(critic_params_.values(), critic_grad_);
 
-  // 4. Actor (eq. 7) through the updated critics; their weights need no gradient here.
-  baseline::set_requires_grad(*critic_, false);
-  const auto q_pi = critic_->min_q(b.obs, pi.action);
-  const auto actor_loss = (alpha * pi.log_prob - q_pi).mean();
-  actor_opt_->zero_grad();
-  actor_loss.backward();
-  actor_opt_->step();
-  baseline::set_requires_grad(*critic_, true);
+  // 4. Actor (eq. 7) through the updated critics: J(pi) = mean[alpha ln pi(a~|s) - min_k Q_k(s, a~)].
+  join_rows(obs, w.pi_action.data(), B, O, A, w.pi_sa.data());
+  const float* p1 = q_net_.forward(critic_params_.data(), w.pi_sa.data(), batch, w.q1_pi);
+  const float* p2 = q_net_.forward(critic_params_.data() + q_size, w.pi_sa.data(), batch, w.q2_pi);
+  double actor_loss = 0.0, log_prob_sum = 0.0;
+  const float inv_b = 1.0f / static_cast<float>(B);
+  for (int64_t b = 0; b < B; ++b) {
+    const float q1 = head(p1[b]), q2 = head(p2[b]);
+    actor_loss += alpha * w.pi_log_prob[b] - std::min(q1, q2);
+    log_prob_sum += w.pi_log_prob[b];
+    // d min(q1, q2): to the smaller one, half to each on a tie (torch's minimum backward).
+    const float g1 = q1 < q2 ? 1.0f : (q1 == q2 ? 0.5f : 0.0f);
+    w.dq1[b] = -inv_b * g1 * head_grad(p1[b]);
+    w.dq2[b] = -inv_b * (1.0f - g1) * head_grad(p2[b]);
+  }
+  actor_loss /= static_cast<double>(B);
+  q_net_.backward(critic_params_.data(), w.q1_pi, w.dq1.data(), nullptr, w.dx1.data());
+  q_net_.backward(critic_params_.data() + q_size, w.q2_pi, w.dq2.data(), nullptr, w.dx2.data());
+  // Through a~ = tanh(u), u = mu + sigma eps, ln pi = sum [N(eps) - ln sigma - ln(1 - tanh(u)^2)]:
+  //   dJ/du = dJ/da~ (1 - a~^2) + (alpha / B) 2 a~,   dJ/dmu = dJ/du,   dJ/d ln sigma = dJ/du sigma eps - alpha / B
+  // (the Gaussian term's derivatives through u and through mu, sigma cancel); zero where log_std was clamped.
+  const float a_b = alpha * inv_b;
+  for (int64_t b = 0; b < B; ++b) {
+    const float* row = out + b * 2 * A;
+    float* d = w.d_actor_out.data() + b * 2 * A;
+    for (int64_t i = 0; i < A; ++i) {
+      const int64_t k = b * A + i;
+      const float a = w.pi_action[k];
+      const float da = w.dx1[b * S + O + i] + w.dx2[b * S + O + i];
+      const float du = da * (1.0f - a * a) + 2.0f * a_b * a;
+      d[i] = du;
+      const float raw = row[A + i];
+      const bool inside = raw >= log_std_lo && raw <= log_std_hi;
+      d[A + i] = inside ? du * w.pi_std[k] * w.eps[k] - a_b : 0.0f;
+    }
+  }
+  std::fill(actor_grad_.begin(), actor_grad_.end(), 0.0f);
+  actor_net_.backward(actor_params_.data(), w.actor, w.d_actor_out.data(), actor_grad_.data(), nullptr);
+  actor_opt_.step(actor_params_.values(), actor_grad_);
 
   // 5. Targets.
   if (++state_.updates % cfg_.target_update_interval == 0)
-    nn::polyak_update(*critic_target_, *critic_, cfg_.tau);
+    nn::polyak_average(target_params_.values(), critic_params_.values(), cfg_.tau);
 
-  stats.add("critic_loss", critic_loss.item<double>());
-  stats.add("actor_loss", actor_loss.item<double>());
-  stats.add("alpha", alpha.item<double>());
-  stats.add("entropy", -pi.log_prob.mean().item<double>());
-  stats.add("q_mean", q1.mean().item<double>());
+  stats.add("critic_loss", critic_loss);
+  stats.add("actor_loss", actor_loss);
+  stats.add("alpha", alpha);
+  stats.add("entropy", -log_prob_sum / static_cast<double>(B));
+  stats.add("q_mean", q_sum / static_cast<double>(B));
   return stats;
 }
 
