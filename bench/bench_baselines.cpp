@@ -179,8 +179,9 @@ BENCHMARK_CAPTURE(BM_SacEndToEnd, HalfCheetah, std::string("HalfCheetah"))
     ->Unit(benchmark::kSecond)
     ->Iterations(3);
 
-// SAC on Pendulum, 10k steps, 64-64 networks, learning start 100 (the RLtools anchor: 2.4-2.8 s on this class
-// of machine); includes agent construction, excludes process start.
+// SAC on Pendulum, 10k steps, with RLtools' example settings (64-64 networks, batch 100, learning start 100,
+// buffer 10k, lr 1e-3, Adam eps 1e-7, initial alpha 0.5; docs/benchmarks-rltools.md); includes agent
+// construction, excludes process start.
 void BM_SacPendulum10k64(benchmark::State& st) {
   for (auto _ : st) {
     auto env = make_env("Pendulum");
@@ -188,6 +189,10 @@ void BM_SacPendulum10k64(benchmark::State& st) {
     c.set_list("sac.hidden", {"64", "64"});
     c.set("sac.learning_starts", "100");
     c.set("sac.buffer_size", "10000");
+    c.set("sac.batch_size", "100");
+    c.set("sac.lr", "1e-3");
+    c.set("sac.adam_eps", "1e-7");
+    c.set("sac.alpha", "0.5");
     auto agent = make_agent("sac", AgentContext{env->spec(), c, 0});
     run_env(*env, *agent, 10000);
   }

@@ -11,7 +11,8 @@ finerl_library(finerl_algo_acer ALIAS algo_acer
           ${D}/acer/acerac2020.cpp ${D}/acer/susacer.cpp ${D}/acer/acer_registry.cpp ${D}/presets.cpp
   DEPS finerl_nn finerl_replay finerl_explore finerl_env)
 finerl_library(finerl_algo_baselines ALIAS algo_baselines
-  SOURCES ${D}/baselines/baseline_common.cpp ${D}/baselines/sac.cpp ${D}/baselines/td3.cpp
+  SOURCES ${D}/baselines/baseline_common.cpp ${D}/baselines/dense_twin_q.cpp ${D}/baselines/sac.cpp
+          ${D}/baselines/td3.cpp
           ${D}/baselines/ppo.cpp ${D}/baselines/cdau.cpp ${D}/baselines/baseline_registry.cpp
   DEPS finerl_nn finerl_replay finerl_explore finerl_env)
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp

@@ -4,7 +4,7 @@
 set(D ${CMAKE_CURRENT_SOURCE_DIR})
 finerl_library(finerl_dense ALIAS dense
   SOURCES ${D}/activation.cpp ${D}/dense_mlp.cpp
-  DEPS finerl_core BLAS::BLAS)
+  DEPS finerl_core BLAS::BLAS Eigen3::Eigen)
 finerl_library(finerl_nn ALIAS nn
   SOURCES ${D}/allocator.cpp ${D}/cpu_kernels.cpp ${D}/distributions.cpp ${D}/flat_params.cpp ${D}/io.cpp
           ${D}/mlp.cpp ${D}/optim.cpp ${D}/state_fields.cpp ${D}/threads.cpp

@@ -2,6 +2,8 @@
 
 #include <cblas.h>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -33,10 +35,14 @@ FINERL_VECTOR_CLONES void bias_relu(float* y, const float* b, int rows, int cols
   }
 }
 
+// Eigen's vectorised tanh (a rational approximation, within a few ulp of std::tanh in float; measured in the
+// engine's tests) instead of one libm call per unit: the hidden layers of a tanh actor at batch 1 would spend
+// more time in tanh than in the GEMV.
 void bias_tanh(float* y, const float* b, int rows, int cols) {
+  const Eigen::Map<const Eigen::ArrayXf> bias(b, cols);
   for (int r = 0; r < rows; ++r) {
-    float* row = y + static_cast<size_t>(r) * cols;
-    for (int j = 0; j < cols; ++j) row[j] = std::tanh(row[j] + b[j]);
+    Eigen::Map<Eigen::ArrayXf> row(y + static_cast<size_t>(r) * cols, cols);
+    row = (row + bias).tanh();
   }
 }
 

@@ -55,6 +55,19 @@ FlatParams::FlatParams(torch::nn::Module& m, const std::vector<std::vector<int64
   }
 }
 
+torch::Tensor attach_flat_grads(torch::nn::Module& m) {
+  auto params = m.parameters();
+  int64_t total = 0;
+  for (const auto& p : params) total += p.numel();
+  auto grads = torch::zeros({total});
+  int64_t off = 0;
+  for (auto& p : params) {
+    p.mutable_grad() = grads.narrow(0, off, p.numel()).view(p.sizes());
+    off += p.numel();
+  }
+  return grads;
+}
+
 std::vector<std::vector<int64_t>> repeat_layout(const std::vector<std::vector<int64_t>>& layout, int times) {
   std::vector<std::vector<int64_t>> r;
   for (int t = 0; t < times; ++t) r.insert(r.end(), layout.begin(), layout.end());

@@ -17,7 +17,9 @@
 #include "finerl/core/rng.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/explore/ar1.hpp"
+#include "finerl/nn/dense_mlp.hpp"
 #include "finerl/nn/distributions.hpp"
+#include "finerl/nn/flat_params.hpp"
 #include "finerl/nn/mlp.hpp"
 #include "finerl/nn/state_fields.hpp"
 #include "finerl/replay/replay_buffer.hpp"
@@ -114,7 +116,8 @@ struct AcerCore {
 
   // Learning start, one update every update_every env steps (both already x d).
   UpdateSchedule schedule() const;
-  // A(s) for one observation (batch 1, InferenceMode) into `out` (act_dim floats).
+  // A(s) for one observation into `out` (act_dim floats), on the flat-buffer engine over the actor's weights
+  // (no LibTorch op).
   void actor_mean(std::span<const float> obs, std::span<float> out);
   // a = mean_buf + std * eps (eps ~ N(0, I) from the exploration stream) into `action`; returns ln N(a;
   // mean, std^2).
@@ -133,7 +136,7 @@ struct AcerCore {
   void push(const Transition& t, bool flagged = true);
   // One optimiser step for each network from one forward pass: the actor loss gets gradients for theta only,
   // the critic loss for nu only (a critic path inside the actor loss, e.g. ACERAC's grad_theta W term, leaves
-  // nu alone).
+  // nu alone). Backward accumulates into one flat gradient buffer per network; Adam is one pass over it.
   void step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss);
   // Records the common stats (actor_loss, critic_loss, rho_mean, rho_max, d_mean, d_abs) and counts the
   // update.
@@ -151,7 +154,13 @@ struct AcerCore {
   const CommonConfig cfg;
   const int obs_dim, act_dim, behaviour_dim;
   nn::Mlp actor{nullptr}, critic{nullptr};
-  std::unique_ptr<torch::optim::Adam> actor_opt, critic_opt;
+  // Their parameters and gradients, each in one flat buffer (nn/flat_params.hpp): LibTorch's autograd writes
+  // the gradients, DenseAdam steps the whole network at once, and acting runs the actor on the engine.
+  nn::FlatParams actor_params, critic_params;
+  torch::Tensor actor_grad, critic_grad;
+  nn::DenseAdam actor_opt, critic_opt;
+  nn::DenseMlp actor_net;
+  nn::DenseTape act_tape;
   std::unique_ptr<ReplayBuffer> replay;
   WindowBatch window;
   Rng explore_rng, replay_rng;

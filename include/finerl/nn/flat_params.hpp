@@ -35,6 +35,12 @@ class FlatParams {
   torch::Tensor values_;
 };
 
+// One zeroed gradient buffer for all of m's parameters; every parameter's .grad() becomes a view into it, so that
+// LibTorch's backward accumulates into it in place (AccumulateGrad adds into a defined gradient when grad mode is
+// off, as in every first-order backward) and one flat-buffer optimiser step (DenseAdam) updates the whole
+// network. Zero the buffer, not the views, between steps.
+torch::Tensor attach_flat_grads(torch::nn::Module& m);
+
 // The same sizes twice: the layout of a module holding two networks of one shape (a twin Q critic).
 std::vector<std::vector<int64_t>> repeat_layout(const std::vector<std::vector<int64_t>>& layout, int times);
 

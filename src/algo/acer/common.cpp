@@ -1,6 +1,7 @@
 #include "finerl/algo/common.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "finerl/algo/step_record.hpp"
 #include "finerl/core/error.hpp"
@@ -126,8 +127,15 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
   // Both networks drawn from the agent's own generator, actor first (nn/mlp.hpp).
   actor = nn::Mlp(nn::MlpSpec{obs_dim, cfg.actor_hidden, act_dim, act, init}, gen);
   critic = nn::Mlp(nn::MlpSpec{obs_dim + critic_extra_inputs, cfg.critic_hidden, 1, act, init}, gen);
-  actor_opt = nn::make_adam(actor->parameters(), {cfg.actor_lr, 0.9, 0.999, cfg.adam_eps});
-  critic_opt = nn::make_adam(critic->parameters(), {cfg.critic_lr, 0.9, 0.999, cfg.adam_eps});
+  auto ints = [](const std::vector<int64_t>& v) { return std::vector<int>(v.begin(), v.end()); };
+  actor_net = nn::DenseMlp({obs_dim, ints(cfg.actor_hidden), act_dim, act});
+  const nn::DenseMlp critic_net({obs_dim + critic_extra_inputs, ints(cfg.critic_hidden), 1, act});
+  actor_params = nn::FlatParams(*actor, actor_net.tensor_sizes());
+  critic_params = nn::FlatParams(*critic, critic_net.tensor_sizes());
+  actor_grad = nn::attach_flat_grads(*actor);
+  critic_grad = nn::attach_flat_grads(*critic);
+  actor_opt = nn::DenseAdam(actor_params.size(), {cfg.actor_lr, 0.9, 0.999, cfg.adam_eps});
+  critic_opt = nn::DenseAdam(critic_params.size(), {cfg.critic_lr, 0.9, 0.999, cfg.adam_eps});
   replay = std::make_unique<ReplayBuffer>(ReplaySpec{cfg.memory_size, obs_dim, act_dim, behaviour_dim});
   explore_rng = Rng::derive(ctx.seed, name + "/explore");
   replay_rng = Rng::derive(ctx.seed, name + "/replay");
@@ -138,9 +146,9 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
   // agent/actor_opt, agent/critic_opt and agent/env_steps: they are read under those names.
   fields.module("agent/actor", *actor)
       .module("agent/critic", *critic)
-      .optimizer("agent/opt/actor", *actor_opt)
+      .adam("agent/opt/actor", *actor, actor_opt)
       .renamed_from("agent/actor_opt")
-      .optimizer("agent/opt/critic", *critic_opt)
+      .adam("agent/opt/critic", *critic, critic_opt)
       .renamed_from("agent/critic_opt")
       .object("agent/replay", *replay)
       .rng("agent/rng/explore", explore_rng)
@@ -158,10 +166,11 @@ UpdateSchedule AcerCore::schedule() const {
 }
 
 void AcerCore::actor_mean(std::span<const float> obs, std::span<float> out) {
-  torch::InferenceMode guard;
-  const auto x = torch::from_blob(const_cast<float*>(obs.data()), {1, obs_dim}, torch::kFloat32);
-  const auto y = actor->forward(x).contiguous();
-  std::copy_n(y.data_ptr<float>(), act_dim, out.data());
+  if (static_cast<int>(obs.size()) != obs_dim)
+    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
+                     std::to_string(obs_dim));
+  const float* y = actor_net.forward(actor_params.data(), obs.data(), 1, act_tape);
+  std::copy_n(y, act_dim, out.data());
 }
 
 double AcerCore::sample_gaussian(double std, std::span<float> action) {
@@ -212,12 +221,16 @@ void AcerCore::push(const Transition& t, bool flagged) {
 }
 
 void AcerCore::step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss) {
-  actor_opt->zero_grad();
-  critic_opt->zero_grad();
+  actor_grad.zero_();
+  critic_grad.zero_();
   actor_loss.backward({}, /*retain_graph=*/true, false, actor->parameters());
   critic_loss.backward({}, false, false, critic->parameters());
-  actor_opt->step();
-  critic_opt->step();
+  // Backward must have accumulated into the flat buffers (in place), not replaced a gradient tensor.
+  if (actor->parameters().front().grad().data_ptr() != actor_grad.data_ptr() ||
+      critic->parameters().front().grad().data_ptr() != critic_grad.data_ptr())
+    throw std::logic_error("AcerCore::step: a gradient left its flat buffer");
+  actor_opt.step(actor_params.values(), {actor_grad.data_ptr<float>(), actor_params.size()});
+  critic_opt.step(critic_params.values(), {critic_grad.data_ptr<float>(), critic_params.size()});
 }
 
 void AcerCore::finish_stats(UpdateStats& s, const Losses& l) {

@@ -6,12 +6,15 @@
 //               J(Q) = 1/2 sum_k E (Q_k(s, a) - y)^2                                            (eq. 5)
 //            4. actor: J(pi) = E[alpha ln pi(a~|s) - min_k Q_k(s, a~)]                            (eq. 7)
 //            5. Polyak: Q' <- (1 - tau) Q' + tau Q
+// The gradients are written out by hand on the flat-buffer engine (nn/dense_mlp.hpp): the update is the one
+// LibTorch's autograd computed before (a test replays it in LibTorch and compares every parameter).
 #include "finerl/algo/sac.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
+#include "finerl/algo/dense_twin_q.hpp"
 #include "finerl/algo/sac_agent.hpp"
 #include "finerl/algo/step_record.hpp"
 #include "finerl/core/error.hpp"
@@ -56,7 +59,7 @@ SacConfig SacConfig::from(const Config& c, const EnvSpec& spec) {
 
 // The update's buffers, sized for the configured batch once (nothing below allocates after the first update).
 struct SacAgent::Workspace {
-  explicit Workspace(int64_t batch, int64_t obs, int64_t act_dim)
+  Workspace(int64_t batch, int64_t obs, int64_t act_dim, const nn::DenseShape& q)
       : eps(batch * act_dim),
         eps_next(batch * act_dim),
         pi_action(batch * act_dim),
@@ -64,7 +67,7 @@ struct SacAgent::Workspace {
         pi_log_prob(batch),
         next_action(batch * act_dim),
         next_log_prob(batch),
-        target(batch),
+        y(batch),
         sa(batch * (obs + act_dim)),
         next_sa(batch * (obs + act_dim)),
         pi_sa(batch * (obs + act_dim)),
@@ -73,15 +76,20 @@ struct SacAgent::Workspace {
         dx1(batch * (obs + act_dim)),
         dx2(batch * (obs + act_dim)),
         d_actor_out(batch * 2 * act_dim),
+        critic(q),
+        target(q),
+        critic_pi(q),
         eps_tensor(torch::from_blob(eps.data(), {batch * act_dim})),
         eps_next_tensor(torch::from_blob(eps_next.data(), {batch * act_dim})) {}
   std::vector<float> eps, eps_next;                   // N(0, 1) noise of the two reparameterised samples
   std::vector<float> pi_action, pi_std, pi_log_prob;  // a~ = tanh(mu + sigma eps) at s, sigma, ln pi(a~|s)
   std::vector<float> next_action, next_log_prob;      // a' ~ pi(.|s'), ln pi(a'|s')
-  std::vector<float> target;                          // y
+  std::vector<float> y;                               // critic target
   std::vector<float> sa, next_sa, pi_sa;              // critic inputs [s, a], [s', a'], [s, a~]
   std::vector<float> dq1, dq2, dx1, dx2, d_actor_out;
-  nn::DenseTape actor, actor_next, act, q1, q2, q1_target, q2_target, q1_pi, q2_pi;
+  nn::DenseTape actor, actor_next, act;
+  baseline::DenseTwinQ critic, target,
+      critic_pi;                              // the critic at [s, a], the targets at [s', a'], at [s, a~]
   torch::Tensor eps_tensor, eps_next_tensor;  // views of eps, eps_next (drawn from the agent's generator)
 };
 
@@ -93,8 +101,7 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
       act_dim_(static_cast<int64_t>(spec.action.dim())),
       gen_(nn::make_generator(Rng::derive(seed, "sac/torch").next_u64())),
       replay_(ReplaySpec{cfg.buffer_size, static_cast<int>(spec.observation.dim()),
-                         static_cast<int>(spec.action.dim())}),
-      ws_(std::make_unique<Workspace>(cfg.batch_size, obs_dim_, act_dim_)) {
+                         static_cast<int>(spec.action.dim())}) {
   nn::MlpSpec a;
   a.in = obs_dim_;
   a.hidden = cfg_.actor_hidden;
@@ -119,6 +126,7 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
                              static_cast<int>(2 * act_dim_), nn::Activation::ReLU});
   q_net_ = nn::DenseMlp(
       {static_cast<int>(obs_dim_ + act_dim_), ints(cfg_.critic_hidden), 1, nn::Activation::ReLU});
+  ws_ = std::make_unique<Workspace>(cfg_.batch_size, obs_dim_, act_dim_, q_net_.shape());
   actor_params_ = nn::FlatParams(*actor_, actor_net_.tensor_sizes());
   critic_params_ = nn::FlatParams(*critic_, nn::repeat_layout(q_net_.tensor_sizes(), 2));
   target_params_ = nn::FlatParams(*critic_target_, nn::repeat_layout(q_net_.tensor_sizes(), 2));
@@ -199,14 +207,6 @@ void tanh_gaussian_rows(const float* out, const float* eps, int64_t batch, int64
   }
 }
 
-// Rows [s, a] of a critic input.
-void join_rows(const float* s, const float* a, int64_t batch, int64_t obs, int64_t act, float* out) {
-  for (int64_t b = 0; b < batch; ++b) {
-    std::memcpy(out + b * (obs + act), s + b * obs, sizeof(float) * obs);
-    std::memcpy(out + b * (obs + act) + obs, a + b * act, sizeof(float) * act);
-  }
-}
-
 double sigmoid(double x) {
   return 1.0 / (1.0 + std::exp(-x));
 }
@@ -227,7 +227,6 @@ UpdateStats SacAgent::update() {
   const float* next_obs = batch_.next_obs.data();
   const int batch = static_cast<int>(B);
   const bool negative = cfg_.negative_critic;
-  const size_t q_size = q_net_.size();
   auto head = [negative](float h) { return negative ? static_cast<float>(log_sigmoid(h)) : h; };
   // dq/dh of the head: 1, or sigmoid(-h) for Q = ln sigmoid(h).
   auto head_grad = [negative](float h) { return negative ? static_cast<float>(sigmoid(-h)) : 1.0f; };
@@ -257,22 +256,20 @@ UpdateStats SacAgent::update() {
   const float* next_out = actor_net_.forward(actor_params_.data(), next_obs, batch, w.actor_next);
   tanh_gaussian_rows(next_out, w.eps_next.data(), B, A, log_std_lo, log_std_hi, w.next_action.data(),
                      w.next_log_prob.data(), nullptr);
-  join_rows(next_obs, w.next_action.data(), B, O, A, w.next_sa.data());
-  const float* tq1 = q_net_.forward(target_params_.data(), w.next_sa.data(), batch, w.q1_target);
-  const float* tq2 = q_net_.forward(target_params_.data() + q_size, w.next_sa.data(), batch, w.q2_target);
+  baseline::join_rows(next_obs, w.next_action.data(), B, O, A, w.next_sa.data());
+  const auto [tq1, tq2] = w.target.forward(target_params_.data(), w.next_sa.data(), batch);
   const float gamma = static_cast<float>(cfg_.gamma), reward_scale = static_cast<float>(cfg_.reward_scale);
   for (int64_t b = 0; b < B; ++b) {
     const float soft_q = std::min(head(tq1[b]), head(tq2[b])) - alpha * w.next_log_prob[b];
-    w.target[b] = reward_scale * batch_.reward[b] + (1.0f - batch_.terminal[b]) * gamma * soft_q;
+    w.y[b] = reward_scale * batch_.reward[b] + (1.0f - batch_.terminal[b]) * gamma * soft_q;
   }
-  join_rows(obs, batch_.action.data(), B, O, A, w.sa.data());
-  const float* h1 = q_net_.forward(critic_params_.data(), w.sa.data(), batch, w.q1);
-  const float* h2 = q_net_.forward(critic_params_.data() + q_size, w.sa.data(), batch, w.q2);
+  baseline::join_rows(obs, batch_.action.data(), B, O, A, w.sa.data());
+  const auto [h1, h2] = w.critic.forward(critic_params_.data(), w.sa.data(), batch);
   // J(Q) = 1/2 [mean (Q1 - y)^2 + mean (Q2 - y)^2]: dJ/dQk = (Qk - y) / B.
   double se1 = 0.0, se2 = 0.0, q_sum = 0.0;
   for (int64_t b = 0; b < B; ++b) {
     const float q1 = head(h1[b]), q2 = head(h2[b]);
-    const float e1 = q1 - w.target[b], e2 = q2 - w.target[b];
+    const float e1 = q1 - w.y[b], e2 = q2 - w.y[b];
     se1 += static_cast<double>(e1) * e1;
     se2 += static_cast<double>(e2) * e2;
     q_sum += q1;
@@ -281,14 +278,12 @@ UpdateStats SacAgent::update() {
   }
   const double critic_loss = 0.5 * (se1 + se2) / static_cast<double>(B);
   std::fill(critic_grad_.begin(), critic_grad_.end(), 0.0f);
-  q_net_.backward(critic_params_.data(), w.q1, w.dq1.data(), critic_grad_.data(), nullptr);
-  q_net_.backward(critic_params_.data() + q_size, w.q2, w.dq2.data(), critic_grad_.data() + q_size, nullptr);
+  w.critic.backward(critic_params_.data(), w.dq1.data(), w.dq2.data(), critic_grad_.data(), nullptr, nullptr);
   critic_opt_.step(critic_params_.values(), critic_grad_);
 
   // 4. Actor (eq. 7) through the updated critics: J(pi) = mean[alpha ln pi(a~|s) - min_k Q_k(s, a~)].
-  join_rows(obs, w.pi_action.data(), B, O, A, w.pi_sa.data());
-  const float* p1 = q_net_.forward(critic_params_.data(), w.pi_sa.data(), batch, w.q1_pi);
-  const float* p2 = q_net_.forward(critic_params_.data() + q_size, w.pi_sa.data(), batch, w.q2_pi);
+  baseline::join_rows(obs, w.pi_action.data(), B, O, A, w.pi_sa.data());
+  const auto [p1, p2] = w.critic_pi.forward(critic_params_.data(), w.pi_sa.data(), batch);
   double actor_loss = 0.0, log_prob_sum = 0.0;
   const float inv_b = 1.0f / static_cast<float>(B);
   for (int64_t b = 0; b < B; ++b) {
@@ -301,8 +296,8 @@ UpdateStats SacAgent::update() {
     w.dq2[b] = -inv_b * (1.0f - g1) * head_grad(p2[b]);
   }
   actor_loss /= static_cast<double>(B);
-  q_net_.backward(critic_params_.data(), w.q1_pi, w.dq1.data(), nullptr, w.dx1.data());
-  q_net_.backward(critic_params_.data() + q_size, w.q2_pi, w.dq2.data(), nullptr, w.dx2.data());
+  w.critic_pi.backward(critic_params_.data(), w.dq1.data(), w.dq2.data(), nullptr, w.dx1.data(),
+                       w.dx2.data());
   // Through a~ = tanh(u), u = mu + sigma eps, ln pi = sum [N(eps) - ln sigma - ln(1 - tanh(u)^2)]:
   //   dJ/du = dJ/da~ (1 - a~^2) + (alpha / B) 2 a~,   dJ/dmu = dJ/du,   dJ/d ln sigma = dJ/du sigma eps - alpha / B
   // (the Gaussian term's derivatives through u and through mu, sigma cancel); zero where log_std was clamped.
