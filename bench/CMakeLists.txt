@@ -11,3 +11,9 @@ foreach(src ${FINERL_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE finerl_train finerl_algo finerl_nn benchmark::benchmark)
   endif()
 endforeach()
+
+# profile_ops: ATen op counts, GEMM shapes and FLOP-bound time of one update or acting step, and a perf loop
+# (docs/benchmarks-profile.md). A plain program, not a Google Benchmark.
+add_executable(profile_ops ${CMAKE_CURRENT_SOURCE_DIR}/profile_ops.cpp)
+target_link_libraries(profile_ops PRIVATE finerl_train finerl_algo finerl_nn)
+finerl_warnings(profile_ops)

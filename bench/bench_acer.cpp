@@ -2,15 +2,20 @@
 // with 256-256 networks and batch 256 on HalfCheetah-sized data (obs 17, action 6), and end-to-end env
 // steps/s on Pendulum and HalfCheetah (acting + storing + one update per step). FINERL_THREADS sets the BLAS
 // threads (default: all cores); FINERL_BENCH_GLIBC_MALLOC=1 skips nn::configure_allocator (A/B);
-// FINERL_CPU_KERNELS=avx512 switches to the AVX-512 kernels (A/B of nn::configure_cpu_kernels).
+// FINERL_CPU_KERNELS=avx512 switches to the AVX-512 kernels (A/B of nn::configure_cpu_kernels). BM_Width runs
+// ACERAC's update at n = 2 and 20 with 32-32, 64-64 and 256-256 networks and BM_Act one batch-1 acting step
+// (docs/benchmarks-profile.md); their names match neither the Update nor the EnvSteps filter.
 //   ./build/bench/bench_acer --benchmark_filter=Update
+//   FINERL_THREADS=1 ./build/bench/bench_acer --benchmark_filter='BM_Width|BM_Act'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/config.hpp"
@@ -35,8 +40,15 @@ std::unique_ptr<Agent> make(const std::string& algo, const EnvSpec& spec, const 
   return nullptr;
 }
 
-Config config_for(const std::string& algo, int n) {
+// hidden > 0: actor and critic hidden layers hidden-hidden (`<algo>.actor_hidden`, `<algo>.critic_hidden`);
+// 0 keeps the agent's default (256-256).
+Config config_for(const std::string& algo, int n, int64_t hidden = 0) {
   Config c;
+  if (hidden > 0) {
+    const auto h = std::to_string(hidden);
+    c.set_list(algo + ".actor_hidden", {h, h});
+    c.set_list(algo + ".critic_hidden", {h, h});
+  }
   c.set(algo + ".memory_size", "50000");
   c.set(algo + ".learning_starts", "0");
   if (algo == "acer")  // mean trajectory length 1 + 1/(1 - lambda) = n
@@ -61,19 +73,67 @@ void fill(Agent& agent, const EnvSpec& spec, int steps) {
   }
 }
 
-void BM_Update(benchmark::State& state, const std::string& algo) {
-  nn::configure_threads(bench_threads());
-  if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
+EnvSpec synthetic_spec() {
   EnvSpec spec;
   spec.id = "synthetic";
   spec.observation = Box::uniform(17, -10.0f, 10.0f);
   spec.action = Box::uniform(6, -1.0f, 1.0f);
   spec.dt = 0.0165;
+  return spec;
+}
+
+void BM_Update(benchmark::State& state, const std::string& algo) {
+  nn::configure_threads(bench_threads());
+  if (std::getenv("FINERL_BENCH_GLIBC_MALLOC") == nullptr) nn::configure_allocator();  // A/B of the allocator
+  const auto spec = synthetic_spec();
   const int n = static_cast<int>(state.range(0));
   auto agent = make(algo, spec, config_for(algo, n));
   fill(*agent, spec, 20000);
   for (auto _ : state) benchmark::DoNotOptimize(agent->update());
   state.counters["n"] = n;
+}
+
+// FLOPs of one ACERAC update's GEMMs (multiply-add = 2; B windows of n steps, obs 17, act 6, hidden h-h):
+// actor forward with grad over the B (n + 1) window states + backward (weight and input gradients: 2x forward,
+// the first layer's input gradient included as an approximation), actor forward without grad on the B previous
+// states, critic W(u, s) forward on 2B rows ([s_j, u_{j-1}] and [s_{j+L}, u_{j+L-1}]), the actor loss's
+// backward through the critic's inputs (1x forward) and the critic loss's backward (2x forward).
+double acerac_update_flops(int64_t b, int64_t n, int64_t obs, int64_t act, int64_t h) {
+  const double fa = 2.0 * (obs * h + h * h + h * act);        // actor forward, per row
+  const double fw = 2.0 * ((obs + act) * h + h * h + h * 1);  // critic forward, per row
+  return 3 * fa * b * (n + 1) + fa * b + 4 * fw * 2 * b;
+}
+
+// ACERAC's update at window n = range(0) with range(1)-range(1) networks (batch 256, the data of BM_Update).
+void BM_Width(benchmark::State& state, const std::string& algo) {
+  nn::configure_threads(bench_threads());
+  nn::configure_allocator();
+  const auto spec = synthetic_spec();
+  const int n = static_cast<int>(state.range(0));
+  const int64_t h = state.range(1);
+  auto agent = make(algo, spec, config_for(algo, n, h));
+  fill(*agent, spec, 20000);
+  for (int i = 0; i < 10; ++i) agent->update();  // warm-up (allocator, Adam state)
+  for (auto _ : state) benchmark::DoNotOptimize(agent->update());
+  const double flops = acerac_update_flops(256, n, 17, 6, h);
+  state.counters["MFLOP"] = flops / 1e6;
+  state.counters["GFLOP/s"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// One batch-1 acting step (actor forward under InferenceMode + the exploration noise) after a first update,
+// {hidden width, explore}.
+void BM_Act(benchmark::State& state, const std::string& algo) {
+  nn::configure_threads(bench_threads());
+  nn::configure_allocator();
+  const auto spec = synthetic_spec();
+  auto agent = make(algo, spec, config_for(algo, 2, state.range(0)));
+  fill(*agent, spec, 1000);
+  agent->update();
+  std::vector<float> obs(spec.observation.dim(), 0.1f), act(spec.action.dim());
+  for (auto _ : state) {
+    agent->act(obs, state.range(1) != 0, act);
+    benchmark::DoNotOptimize(act.data());
+  }
 }
 
 // Acting + storing + one update per env step, the agent's defaults (the papers' 256-256 networks).
@@ -122,6 +182,16 @@ ACER_BENCH(acer_n, "acer-n");
 ACER_BENCH(acerac, "acerac");
 ACER_BENCH(acerac2020, "acerac2020");
 ACER_BENCH(susacer, "susacer");
+
+BENCHMARK_CAPTURE(BM_Width, acerac, std::string("acerac"))
+    ->ArgsProduct({{2, 20}, {32, 64, 256}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_Act, acerac, std::string("acerac"))
+    ->Args({256, 1})
+    ->Args({256, 0})
+    ->Args({64, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   const auto kernels = finerl::nn::configure_cpu_kernels();  // as the CLI does, before any BLAS call
