@@ -1,10 +1,13 @@
 #include "finerl/nn/cpu_kernels.hpp"
 
+#include <cblas.h>
 #include <dlfcn.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <vector>
 
 #include "finerl/core/error.hpp"
 #include "finerl/core/text.hpp"
@@ -27,6 +30,14 @@ bool cpu_has_avx512() {
 #if defined(__x86_64__) || defined(__i386__)
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+#else
+  return false;
+#endif
+}
+
+bool cpu_is_amd() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_cpu_is("amd");
 #else
   return false;
 #endif
@@ -58,6 +69,65 @@ bool switch_blas_to_skylakex() {
   return true;
 }
 
+// Puts OpenBLAS back on the kernel set it chose at load (after a failed self-check).
+void switch_blas_back(const std::string& core) {
+  auto quit = reinterpret_cast<VoidFn>(dlsym(RTLD_DEFAULT, "gotoblas_dynamic_quit"));
+  auto init = reinterpret_cast<VoidFn>(dlsym(RTLD_DEFAULT, "gotoblas_dynamic_init"));
+  if (quit == nullptr || init == nullptr || core.empty()) return;
+  const char* user = std::getenv("OPENBLAS_CORETYPE");
+  const std::string saved = user != nullptr ? user : "";
+  setenv("OPENBLAS_CORETYPE", core.c_str(), 1);
+  quit();
+  init();
+  if (user != nullptr) {
+    setenv("OPENBLAS_CORETYPE", saved.c_str(), 1);
+  } else {
+    unsetenv("OPENBLAS_CORETYPE");
+  }
+}
+
+// sgemm of the switched kernels against a double-precision loop: shapes that are not multiples of any blocking,
+// all four transpose combinations, a GEMV. About 1 ms. Wrong kernels give O(1) errors; float rounding gives
+// |error| / sqrt(k) of a few 1e-6 (docs/benchmarks.md, "CPU kernels").
+bool sgemm_self_check() {
+  struct Shape {
+    int m, n, k;
+  };
+  const Shape shapes[] = {{67, 45, 259}, {1, 131, 97}, {33, 1, 65}, {256, 8, 17}};
+  uint64_t state = 0x9E3779B97F4A7C15ull;
+  auto next = [&state] {  // xorshift64*, uniform in [-1, 1)
+    state ^= state >> 12;
+    state ^= state << 25;
+    state ^= state >> 27;
+    return static_cast<float>(static_cast<double>((state * 0x2545F4914F6CDD1Dull) >> 11) * 0x1.0p-52 - 1.0);
+  };
+  for (const auto& sh : shapes)
+    for (int ta = 0; ta < 2; ++ta)
+      for (int tb = 0; tb < 2; ++tb) {
+        std::vector<float> a(static_cast<size_t>(sh.m) * sh.k), b(static_cast<size_t>(sh.k) * sh.n),
+            c(static_cast<size_t>(sh.m) * sh.n);
+        for (auto& x : a) x = next();
+        for (auto& x : b) x = next();
+        const int lda = ta ? sh.m : sh.k, ldb = tb ? sh.k : sh.n;
+        cblas_sgemm(CblasRowMajor, ta ? CblasTrans : CblasNoTrans, tb ? CblasTrans : CblasNoTrans, sh.m, sh.n,
+                    sh.k, 1.0f, a.data(), lda, b.data(), ldb, 0.0f, c.data(), sh.n);
+        for (int i = 0; i < sh.m; ++i)
+          for (int j = 0; j < sh.n; ++j) {
+            double ref = 0.0;
+            for (int p = 0; p < sh.k; ++p) {
+              const double x =
+                  ta ? a[static_cast<size_t>(p) * sh.m + i] : a[static_cast<size_t>(i) * sh.k + p];
+              const double y =
+                  tb ? b[static_cast<size_t>(j) * sh.k + p] : b[static_cast<size_t>(p) * sh.n + j];
+              ref += x * y;
+            }
+            if (!(std::fabs(ref - c[static_cast<size_t>(i) * sh.n + j]) <= 1e-4 * std::sqrt(double(sh.k))))
+              return false;
+          }
+      }
+  return true;
+}
+
 std::optional<CpuKernelInfo>& last() {
   static std::optional<CpuKernelInfo> info;
   return info;
@@ -86,25 +156,44 @@ CpuKernelInfo configure_cpu_kernels() {
   if (last()) return *last();
   CpuKernelInfo info = probe();
   const char* env = std::getenv("FINERL_CPU_KERNELS");
-  info.mode = env != nullptr && *env != '\0' ? to_lower(env) : "default";
-  if (info.mode != "default" && info.mode != "avx512")
+  info.mode = env != nullptr && *env != '\0' ? to_lower(env) : "auto";
+  if (info.mode == "default") info.mode = "library";  // the name of "library" in earlier versions
+  if (info.mode != "auto" && info.mode != "library" && info.mode != "avx512")
     throw UsageError("FINERL_CPU_KERNELS = '" + std::string(env) +
-                     "' is not allowed: must be default or avx512");
+                     "' is not allowed: must be auto, library or avx512");
+  const bool user_pinned_blas = std::getenv("OPENBLAS_CORETYPE") != nullptr;
   const bool avx2_only = blas_runs_avx2(info.blas_core) || info.aten.empty();
-  if (info.mode == "default") {
+  bool switch_blas = false, switch_aten = false;
+  if (info.mode == "library") {
     if (info.avx512 && avx2_only)
       info.note = "AVX-512 kernels unused; FINERL_CPU_KERNELS=avx512 enables them";
   } else if (!info.avx512) {
-    info.note = "the CPU has no AVX-512; nothing switched";
+    if (info.mode == "avx512") info.note = "the CPU has no AVX-512; nothing switched";
+  } else if (info.mode == "avx512") {
+    switch_blas = switch_aten = true;
+  } else if (!cpu_is_amd()) {  // auto: measured on AMD only (docs/benchmarks.md, "CPU kernels")
+    if (avx2_only)
+      info.note = "AVX-512 kernels unused on this non-AMD CPU; FINERL_CPU_KERNELS=avx512 enables them";
   } else {
-    if (blas_runs_avx2(info.blas_core)) {
-      if (switch_blas_to_skylakex()) info.blas_core = blas_core_name();
-      if (to_lower(info.blas_core) != "skylakex") info.note = "OpenBLAS kept " + info.blas_core;
+    switch_aten = true;
+    switch_blas = !user_pinned_blas;  // an explicit OPENBLAS_CORETYPE is someone's decision: auto keeps it
+    if (user_pinned_blas && blas_runs_avx2(info.blas_core))
+      info.note = "OPENBLAS_CORETYPE is set: OpenBLAS kept " + info.blas_core +
+                  " (FINERL_CPU_KERNELS=avx512 overrides)";
+  }
+  if (switch_blas && blas_runs_avx2(info.blas_core)) {
+    if (switch_blas_to_skylakex()) info.blas_core = blas_core_name();
+    if (to_lower(info.blas_core) != "skylakex") {
+      info.note = "OpenBLAS kept " + info.blas_core;
+    } else if (!sgemm_self_check()) {
+      switch_blas_back(info.blas_core_before);
+      info.blas_core = blas_core_name();
+      info.note = "OpenBLAS's SkylakeX sgemm failed the self-check here: kept " + info.blas_core;
     }
-    if (info.aten.empty()) {
-      setenv("ATEN_CPU_CAPABILITY", "avx512", 0);
-      info.aten = "avx512";
-    }
+  }
+  if (switch_aten && info.aten.empty()) {
+    setenv("ATEN_CPU_CAPABILITY", "avx512", 0);
+    info.aten = "avx512";
   }
   last() = info;
   return info;

@@ -71,9 +71,10 @@ FINERL_VECTOR_CLONES void add_column_sums(float* gb, const float* dz, int rows, 
   }
 }
 
+// c1 = 1 - b1 and c2 = 1 - b2 are rounded from double, as torch's scalars are (1.0f - 0.999f is 1.3e-5 off).
 FINERL_VECTOR_CLONES void adam_update(float* p, const float* g, float* m, float* v, size_t n, float b1,
-                                      float b2, float inv_sqrt_bc2, float eps, float step_size) {
-  const float c1 = 1.0f - b1, c2 = 1.0f - b2;
+                                      float c1, float b2, float c2, float inv_sqrt_bc2, float eps,
+                                      float step_size) {
   for (size_t i = 0; i < n; ++i) {
     m[i] = m[i] * b1 + g[i] * c1;
     v[i] = v[i] * b2 + g[i] * g[i] * c2;
@@ -191,7 +192,8 @@ void DenseAdam::step(std::span<float> params, std::span<const float> grads) {
   const double t = static_cast<double>(steps);
   const double bc1 = 1.0 - std::pow(spec.beta1, t), bc2 = 1.0 - std::pow(spec.beta2, t);
   adam_update(params.data(), grads.data(), m.data(), v.data(), m.size(), static_cast<float>(spec.beta1),
-              static_cast<float>(spec.beta2), static_cast<float>(1.0 / std::sqrt(bc2)),
+              static_cast<float>(1.0 - spec.beta1), static_cast<float>(spec.beta2),
+              static_cast<float>(1.0 - spec.beta2), static_cast<float>(1.0 / std::sqrt(bc2)),
               static_cast<float>(spec.eps), static_cast<float>(spec.lr / bc1));
 }
 

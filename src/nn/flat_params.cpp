@@ -97,9 +97,13 @@ void save_dense_adam(Archive& ar, const std::string& key, const std::vector<torc
 
 void load_dense_adam(const Archive& ar, const std::string& key, const std::vector<torch::Tensor>& params,
                      DenseAdam& opt) {
+  const size_t total = total_size(params);
+  if (opt.m.size() != total || opt.v.size() != total)
+    throw std::logic_error("load_dense_adam: '" + key + "' has " + std::to_string(opt.m.size()) +
+                           " moments for " + std::to_string(total) + " parameters");
   torch::optim::Adam adam(params, adam_options(opt.spec));
   load_optimizer(ar, key, adam);
-  std::vector<float> m(opt.m.size(), 0.0f), v(opt.v.size(), 0.0f);
+  std::vector<float> m(total, 0.0f), v(total, 0.0f);
   int64_t steps = -1, off = 0;
   for (const auto& p : params) {
     const auto it = adam.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));

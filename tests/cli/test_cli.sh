@@ -90,14 +90,17 @@ if [ "$(strip "$T/d1/metrics.csv")" = "$(strip "$T/d2/metrics.csv")" ] && grep -
   echo "ok: deterministic metrics with --threads 1"
 else echo "FAIL: metrics differ between identical runs"; diff "$T/d1/metrics.csv" "$T/d2/metrics.csv"; fail=1; fi
 
-# The SIMD-kernel setting of each session is in the run's log (numbers are bit-identical only under one setting),
-# and FINERL_CPU_KERNELS=default keeps the libraries' own choice.
-# Tests never switch kernels (FINERL_CPU_KERNELS=avx512 is opt-in).
-if grep -q "session start at env step 0: CPU kernels default: OpenBLAS .*, ATEN_CPU_CAPABILITY .*; torch intra-op threads 1, .*ATen " "$T/d1/log.txt" &&
-   ! grep -q "(was " "$T/d1/log.txt"; then
-  echo "ok: kernels and threads logged at session start, nothing switched"
+# The SIMD-kernel setting of each session is in the run's log (numbers are bit-identical only under one setting):
+# auto unless FINERL_CPU_KERNELS says otherwise (what auto switches depends on the CPU), library keeps the
+# libraries' own choice.
+if grep -q "session start at env step 0: CPU kernels auto: OpenBLAS .*, ATEN_CPU_CAPABILITY .*; torch intra-op threads 1, .*ATen " "$T/d1/log.txt"; then
+  echo "ok: kernels and threads logged at session start"
 else echo "FAIL: no session-start line in log.txt"; cat "$T/d1/log.txt"; fail=1; fi
-FINERL_CPU_KERNELS=fastest expect 2 "FINERL_CPU_KERNELS = 'fastest' is not allowed: must be default or avx512" -- "$FINERL" list envs
+FINERL_CPU_KERNELS=library "$FINERL" train --algo random --env Pendulum --steps 10 --out "$T/k1" $Q >/dev/null 2>&1 || true
+if grep -q "CPU kernels library: OpenBLAS" "$T/k1/log.txt" && ! grep -q "(was " "$T/k1/log.txt"; then
+  echo "ok: FINERL_CPU_KERNELS=library switches nothing"
+else echo "FAIL: library mode"; cat "$T/k1/log.txt"; fail=1; fi
+FINERL_CPU_KERNELS=fastest expect 2 "FINERL_CPU_KERNELS = 'fastest' is not allowed: must be auto, library or avx512" -- "$FINERL" list envs
 
 # A config path that is not a regular YAML file, and a run without an algorithm, are errors, not default runs.
 expect 2 "is a directory, not a YAML file" -- "$FINERL" train --algo random --config "$T" --out "$T/c1" $Q

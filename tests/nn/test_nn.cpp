@@ -120,18 +120,26 @@ TEST(Threads, ConfigureSetsTorchToOneThread) {
   EXPECT_FALSE(info.describe().empty());
 }
 
-TEST(CpuKernels, DefaultModeChangesNothingAndGemmIsCorrect) {
-  // Tests never switch kernels (FINERL_CPU_KERNELS=avx512 is opt-in; bench/check_cpu_kernels checks a machine).
+TEST(CpuKernels, AutoModeSwitchesOnlyOnAmdAvx512AndGemmIsCorrect) {
+  // FINERL_CPU_KERNELS unset = auto: LibTorch's AVX-512 kernels on an AMD CPU with AVX-512, OpenBLAS's too unless
+  // OPENBLAS_CORETYPE is set; elsewhere nothing changes.
   if (std::getenv("FINERL_CPU_KERNELS") != nullptr) GTEST_SKIP() << "FINERL_CPU_KERNELS is set";
   const char* aten_before = std::getenv("ATEN_CPU_CAPABILITY");
+  const bool pinned = std::getenv("OPENBLAS_CORETYPE") != nullptr;
   const auto info = nn::configure_cpu_kernels();
-  EXPECT_EQ(info.mode, "default");
-  EXPECT_EQ(info.blas_core, info.blas_core_before);
-  EXPECT_EQ(info.aten, aten_before != nullptr ? aten_before : "");
-  EXPECT_EQ(std::getenv("ATEN_CPU_CAPABILITY") == nullptr, aten_before == nullptr);
+  EXPECT_EQ(info.mode, "auto");
+  const bool amd_avx512 = info.avx512 && __builtin_cpu_is("amd");
+  if (!amd_avx512 || pinned) {
+    EXPECT_EQ(info.blas_core, info.blas_core_before);
+  }
+  if (aten_before != nullptr) {
+    EXPECT_EQ(info.aten, aten_before);
+  } else {
+    EXPECT_EQ(info.aten, amd_avx512 ? "avx512" : "");
+  }
   EXPECT_EQ(nn::configure_cpu_kernels().describe(), info.describe());  // a second call changes nothing
   EXPECT_EQ(nn::current_cpu_kernels().blas_core, info.blas_core);
-  EXPECT_NE(info.describe().find("CPU kernels default"), std::string::npos) << info.describe();
+  EXPECT_NE(info.describe().find("CPU kernels auto"), std::string::npos) << info.describe();
   // sgemm against a double-precision loop, with sizes that are not multiples of any kernel's blocking.
   const int64_t m = 301, k = 259, n = 131;
   auto gen = nn::make_generator(11);

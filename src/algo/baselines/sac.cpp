@@ -245,7 +245,7 @@ UpdateStats SacAgent::update() {
     double mean = 0.0;
     for (int64_t b = 0; b < B; ++b) mean += w.pi_log_prob[b] + cfg_.target_entropy;
     mean /= static_cast<double>(B);
-    stats.add("alpha_loss", -static_cast<double>(*log_alpha) * mean);
+    stats.add("alpha_loss", baseline::as_float32(-static_cast<double>(*log_alpha) * mean));
     const float grad = static_cast<float>(-mean);
     alpha_opt_.step({log_alpha, 1}, {&grad, 1});
   }
@@ -324,8 +324,8 @@ UpdateStats SacAgent::update() {
   if (++state_.updates % cfg_.target_update_interval == 0)
     nn::polyak_average(target_params_.values(), critic_params_.values(), cfg_.tau);
 
-  stats.add("critic_loss", critic_loss);
-  stats.add("actor_loss", actor_loss);
+  stats.add("critic_loss", baseline::as_float32(critic_loss));
+  stats.add("actor_loss", baseline::as_float32(actor_loss));
   stats.add("alpha", alpha);
   stats.add("entropy", -log_prob_sum / static_cast<double>(B));
   stats.add("q_mean", q_sum / static_cast<double>(B));

@@ -211,8 +211,8 @@ UpdateStats Td3Agent::update() {
     nn::polyak_average(critic_target_params_.values(), critic_params_.values(), cfg_.tau);
     state_.last_actor_loss = actor_loss / static_cast<double>(B);
   }
-  stats.add("critic_loss", critic_loss);
-  stats.add("actor_loss", state_.last_actor_loss);
+  stats.add("critic_loss", baseline::as_float32(critic_loss));
+  stats.add("actor_loss", baseline::as_float32(state_.last_actor_loss));
   stats.add("q_mean", q_sum / static_cast<double>(B));
   return stats;
 }
