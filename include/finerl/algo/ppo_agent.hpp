@@ -7,6 +7,8 @@
 #include "finerl/algo/baseline_common.hpp"
 #include "finerl/algo/ppo.hpp"
 #include "finerl/core/rng.hpp"
+#include "finerl/nn/dense_mlp.hpp"
+#include "finerl/nn/flat_params.hpp"
 
 namespace finerl {
 
@@ -55,12 +57,14 @@ class PpoAgent final : public Agent {
   int64_t obs_dim_, act_dim_;
   at::Generator gen_;
   nn::Mlp actor_{nullptr}, critic_{nullptr};
+  nn::DenseMlp actor_net_;       // the actor on the flat-buffer engine (acting without LibTorch)
+  nn::FlatParams actor_params_;  // the actor's parameters in one buffer (autograd and Adam work on views)
+  nn::DenseTape act_tape_;
   torch::Tensor log_std_;
   std::unique_ptr<torch::optim::Adam> opt_;
   RunningMeanStd obs_rms_;
   Rollout roll_;
   State state_;
-  baseline::Row obs_row_;
   std::vector<float> norm_;                 // scratch for one normalised observation
   nn::StateFields fields_, policy_fields_;  // everything save/load and save_policy/load_policy hold
 };

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "finerl/algo/ppo_agent.hpp"
+#include "finerl/core/error.hpp"
 #include "finerl/core/time_scaling.hpp"
 #include "finerl/nn/distributions.hpp"
 #include "finerl/nn/io.hpp"
@@ -132,7 +133,6 @@ PpoAgent::PpoAgent(const EnvSpec& spec, const PpoConfig& cfg, uint64_t seed)
       act_dim_(static_cast<int64_t>(spec.action.dim())),
       gen_(nn::make_generator(Rng::derive(seed, "ppo/torch").next_u64())),
       obs_rms_(spec.observation.dim()),
-      obs_row_(obs_dim_),
       norm_(spec.observation.dim()) {
   nn::MlpSpec a;
   a.in = obs_dim_;
@@ -142,6 +142,9 @@ PpoAgent::PpoAgent(const EnvSpec& spec, const PpoConfig& cfg, uint64_t seed)
   a.init = nn::Init::Normc;
   a.head_gain = 0.01;  // near-zero initial mean (as SB3's orthogonal 0.01 policy head)
   actor_ = nn::Mlp(a, gen_);
+  actor_net_ = nn::DenseMlp({static_cast<int>(obs_dim_), std::vector<int>(a.hidden.begin(), a.hidden.end()),
+                             static_cast<int>(act_dim_), a.activation});
+  actor_params_ = nn::FlatParams(*actor_, actor_net_.tensor_sizes());
   nn::MlpSpec v = a;
   v.hidden = cfg_.critic_hidden;
   v.out = 1;
@@ -194,10 +197,11 @@ void PpoAgent::normalized(std::span<const float> obs, std::span<float> out) cons
 
 void PpoAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
   if (explore && cfg_.normalize_obs) obs_rms_.update(obs);  // VecNormalize order: update, then normalise
+  if (static_cast<int64_t>(obs.size()) != obs_dim_)
+    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
+                     std::to_string(obs_dim_));
   normalized(obs, norm_);
-  torch::InferenceMode guard;
-  const auto mean = actor_->forward(obs_row_.set(norm_));
-  const float* m = mean.data_ptr<float>();
+  const float* m = actor_net_.forward(actor_params_.data(), norm_.data(), 1, act_tape_);
   const float* ls = log_std_.data_ptr<float>();
   for (int64_t i = 0; i < act_dim_; ++i) {
     double a = m[i];
