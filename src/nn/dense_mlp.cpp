@@ -35,14 +35,13 @@ FINERL_VECTOR_CLONES void bias_relu(float* y, const float* b, int rows, int cols
   }
 }
 
-// Eigen's vectorised tanh (a rational approximation, within a few ulp of std::tanh in float; measured in the
-// engine's tests) instead of one libm call per unit: the hidden layers of a tanh actor at batch 1 would spend
-// more time in tanh than in the GEMV.
+// Bias, then tanh_array over the row (Eigen's vectorised tanh instead of one libm call per unit: the hidden
+// layers of a tanh actor at batch 1 would spend more time in tanh than in the GEMV).
 void bias_tanh(float* y, const float* b, int rows, int cols) {
-  const Eigen::Map<const Eigen::ArrayXf> bias(b, cols);
   for (int r = 0; r < rows; ++r) {
-    Eigen::Map<Eigen::ArrayXf> row(y + static_cast<size_t>(r) * cols, cols);
-    row = (row + bias).tanh();
+    float* row = y + static_cast<size_t>(r) * cols;
+    for (int j = 0; j < cols; ++j) row[j] += b[j];
+    tanh_array(row, row, static_cast<size_t>(cols));
   }
 }
 
@@ -195,6 +194,11 @@ void DenseAdam::step(std::span<float> params, std::span<const float> grads) {
               static_cast<float>(1.0 - spec.beta1), static_cast<float>(spec.beta2),
               static_cast<float>(1.0 - spec.beta2), static_cast<float>(1.0 / std::sqrt(bc2)),
               static_cast<float>(spec.eps), static_cast<float>(spec.lr / bc1));
+}
+
+void tanh_array(const float* x, float* y, size_t n) {
+  const auto count = static_cast<Eigen::Index>(n);
+  Eigen::Map<Eigen::ArrayXf>(y, count) = Eigen::Map<const Eigen::ArrayXf>(x, count).tanh();
 }
 
 void polyak_average(std::span<float> target, std::span<const float> source, double tau) {

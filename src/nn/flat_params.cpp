@@ -31,11 +31,13 @@ size_t total_size(const std::vector<torch::Tensor>& params) {
 
 }  // namespace
 
-FlatParams::FlatParams(torch::nn::Module& m, const std::vector<std::vector<int64_t>>& layout) {
-  auto params = m.parameters();
+FlatParams::FlatParams(torch::nn::Module& m, const std::vector<std::vector<int64_t>>& layout)
+    : FlatParams(m.parameters(), layout) {}
+
+FlatParams::FlatParams(std::vector<torch::Tensor> params, const std::vector<std::vector<int64_t>>& layout) {
   if (params.size() != layout.size())
-    throw std::logic_error("FlatParams: module has " + std::to_string(params.size()) +
-                           " parameter tensors, " + "the engine's layout " + std::to_string(layout.size()));
+    throw std::logic_error("FlatParams: " + std::to_string(params.size()) + " parameter tensors, " +
+                           "the engine's layout " + std::to_string(layout.size()));
   int64_t total = 0;
   for (size_t i = 0; i < params.size(); ++i) {
     if (params[i].sizes().vec() != layout[i] || params[i].scalar_type() != torch::kFloat32)
@@ -56,7 +58,10 @@ FlatParams::FlatParams(torch::nn::Module& m, const std::vector<std::vector<int64
 }
 
 torch::Tensor attach_flat_grads(torch::nn::Module& m) {
-  auto params = m.parameters();
+  return attach_flat_grads(m.parameters());
+}
+
+torch::Tensor attach_flat_grads(std::vector<torch::Tensor> params) {
   int64_t total = 0;
   for (const auto& p : params) total += p.numel();
   auto grads = torch::zeros({total});

@@ -5,8 +5,32 @@
 #include <cmath>
 
 #include "finerl/core/error.hpp"
+#include "finerl/nn/dense_mlp.hpp"
 
 namespace finerl::nn {
+
+namespace {
+
+struct FastTanh : torch::autograd::Function<FastTanh> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& x) {
+    const auto xc = x.contiguous();
+    auto y = torch::empty_like(xc);
+    tanh_array(xc.data_ptr<float>(), y.data_ptr<float>(), static_cast<size_t>(xc.numel()));
+    ctx->save_for_backward({y});
+    return y;
+  }
+  static torch::autograd::tensor_list backward(torch::autograd::AutogradContext* ctx,
+                                               torch::autograd::tensor_list grad) {
+    return {at::tanh_backward(grad[0], ctx->get_saved_variables()[0])};
+  }
+};
+
+}  // namespace
+
+torch::Tensor fast_tanh(const torch::Tensor& x) {
+  if (x.scalar_type() != torch::kFloat32 || !x.device().is_cpu()) return torch::tanh(x);
+  return FastTanh::apply(x);
+}
 
 void normc_init_(torch::nn::Linear& layer, double gain, std::optional<at::Generator> gen) {
   torch::NoGradGuard no_grad;
@@ -53,7 +77,7 @@ torch::Tensor MlpImpl::forward(torch::Tensor x) {
   for (size_t i = 0; i + 1 < layers_.size(); ++i) {
     x = layers_[i]->forward(x);
     if (spec_.layer_norm) x = norms_[i]->forward(x);
-    x = spec_.activation == Activation::Tanh ? torch::tanh(x) : torch::relu(x);
+    x = spec_.activation == Activation::Tanh ? fast_tanh(x) : torch::relu(x);
   }
   return layers_.back()->forward(x);
 }

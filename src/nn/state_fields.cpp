@@ -51,6 +51,12 @@ StateFields& StateFields::adam(const std::string& key, torch::Tensor& param, Den
       [&param, &opt](const Archive& ar, const std::string& k) { load_dense_adam(ar, k, {param}, opt); });
 }
 
+StateFields& StateFields::adam(const std::string& key, std::vector<torch::Tensor> params, DenseAdam& opt) {
+  return add(
+      key, [params, &opt](Archive& ar, const std::string& k) { save_dense_adam(ar, k, params, opt); },
+      [params, &opt](const Archive& ar, const std::string& k) { load_dense_adam(ar, k, params, opt); });
+}
+
 StateFields& StateFields::rng(const std::string& key, Rng& r) {
   return add(
       key, [&r](Archive& ar, const std::string& k) { ar.put_rng(k, r); },

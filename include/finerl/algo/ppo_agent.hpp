@@ -57,11 +57,15 @@ class PpoAgent final : public Agent {
   int64_t obs_dim_, act_dim_;
   at::Generator gen_;
   nn::Mlp actor_{nullptr}, critic_{nullptr};
-  nn::DenseMlp actor_net_;       // the actor on the flat-buffer engine (acting without LibTorch)
-  nn::FlatParams actor_params_;  // the actor's parameters in one buffer (autograd and Adam work on views)
-  nn::DenseTape act_tape_;
   torch::Tensor log_std_;
-  std::unique_ptr<torch::optim::Adam> opt_;
+  // Actor, critic and log-std in one flat buffer (actor first), their gradients in another (autograd
+  // accumulates into views), one DenseAdam pass per minibatch step; the actor acts on the flat-buffer engine.
+  std::vector<torch::Tensor> params_;
+  nn::FlatParams flat_;
+  torch::Tensor grad_;
+  nn::DenseAdam opt_;
+  nn::DenseMlp actor_net_;
+  nn::DenseTape act_tape_;
   RunningMeanStd obs_rms_;
   Rollout roll_;
   State state_;

@@ -83,6 +83,12 @@ struct DenseAdam {
   void step(std::span<float> params, std::span<const float> grads);
 };
 
+// y = tanh(x) elementwise, vectorised (Eigen's rational approximation: within 2.4e-7 of std::tanh in float,
+// 2.4x faster than LibTorch 1.13's AVX2 tanh on this project's machine). x and y may be the same buffer. The one
+// tanh of finerl's networks: DenseMlp and nn::Mlp (through nn::fast_tanh) both use it, so acting on the engine
+// and training through LibTorch compute the same activations.
+void tanh_array(const float* x, float* y, size_t n);
+
 // target <- (1 - tau) target + tau source, elementwise (Polyak averaging of target networks).
 void polyak_average(std::span<float> target, std::span<const float> source, double tau);
 

@@ -23,6 +23,8 @@ class FlatParams {
   // Re-homes m's parameters (in named_parameters() order) into one tensor. `layout` lists the tensor sizes the
   // engine expects, in order; a module with other parameters is a std::logic_error (a programming error).
   FlatParams(torch::nn::Module& m, const std::vector<std::vector<int64_t>>& layout);
+  // The same for a list of leaf tensors (several modules' parameters and free tensors, in this order).
+  FlatParams(std::vector<torch::Tensor> params, const std::vector<std::vector<int64_t>>& layout);
   std::span<float> values() { return {values_.data_ptr<float>(), static_cast<size_t>(values_.numel())}; }
   std::span<const float> values() const {
     return {values_.data_ptr<float>(), static_cast<size_t>(values_.numel())};
@@ -40,6 +42,7 @@ class FlatParams {
 // off, as in every first-order backward) and one flat-buffer optimiser step (DenseAdam) updates the whole
 // network. Zero the buffer, not the views, between steps.
 torch::Tensor attach_flat_grads(torch::nn::Module& m);
+torch::Tensor attach_flat_grads(std::vector<torch::Tensor> params);
 
 // The same sizes twice: the layout of a module holding two networks of one shape (a twin Q critic).
 std::vector<std::vector<int64_t>> repeat_layout(const std::vector<std::vector<int64_t>>& layout, int times);

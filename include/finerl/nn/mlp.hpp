@@ -41,6 +41,11 @@ class MlpImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Mlp);
 
+// tanh(x) through nn::tanh_array (nn/dense_mlp.hpp), with LibTorch's tanh backward (1 - y^2) g: the activation
+// of every tanh Mlp, so that the flat-buffer engine and LibTorch compute the same activations (and 2.4x faster
+// than LibTorch 1.13's AVX2 tanh). Float32 only.
+torch::Tensor fast_tanh(const torch::Tensor& x);
+
 // W <- randn; W /= ||W_row||; W *= gain; b <- 0 (torch Linear stores weights [out, in]: normalise each row).
 void normc_init_(torch::nn::Linear& layer, double gain = 1.0,
                  std::optional<at::Generator> gen = std::nullopt);

@@ -40,6 +40,7 @@ class StateFields {
   // (nn/flat_params.hpp), so the key holds the same kind of record whichever engine trains the module.
   StateFields& adam(const std::string& key, torch::nn::Module& m, DenseAdam& opt);
   StateFields& adam(const std::string& key, torch::Tensor& param, DenseAdam& opt);
+  StateFields& adam(const std::string& key, std::vector<torch::Tensor> params, DenseAdam& opt);
   StateFields& rng(const std::string& key, Rng& r);
   StateFields& generator(const std::string& key, at::Generator& g);
   StateFields& flag(const std::string& key, bool& b);

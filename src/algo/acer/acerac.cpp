@@ -68,10 +68,10 @@ Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
   const auto u_last = at_index(A, L) + p.alpha * (at_index(w.action, L - 1) - at_index(A, L - 1));
   const auto s0 = w.obs.select(1, 0);
   const auto sL = at_index(w.obs, L);
-  const auto W =
-      critic.forward(torch::cat({torch::cat({s0, u_prev}, 1), torch::cat({sL, u_last}, 1)}, 0)).squeeze(-1);
-  const int64_t B = w.action.size(0);
-  const auto W_prev = W.narrow(0, 0, B), W_last = W.narrow(0, B, B);
+  // Two critic passes of B rows, not one of 2B: the critic loss differentiates W_prev only and the actor loss
+  // W_last only, so a joint pass would backpropagate B rows of zeros through each of them.
+  const auto W_prev = critic.forward(torch::cat({s0, u_prev}, 1)).squeeze(-1);
+  const auto W_last = critic.forward(torch::cat({sL, u_last}, 1)).squeeze(-1);
 
   const auto gL = torch::pow(p.gamma, Lf);
   const auto boot = gL * (1.0 - w.terminal);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "finerl/algo/ppo_agent.hpp"
 #include "finerl/core/error.hpp"
@@ -144,17 +145,25 @@ PpoAgent::PpoAgent(const EnvSpec& spec, const PpoConfig& cfg, uint64_t seed)
   actor_ = nn::Mlp(a, gen_);
   actor_net_ = nn::DenseMlp({static_cast<int>(obs_dim_), std::vector<int>(a.hidden.begin(), a.hidden.end()),
                              static_cast<int>(act_dim_), a.activation});
-  actor_params_ = nn::FlatParams(*actor_, actor_net_.tensor_sizes());
   nn::MlpSpec v = a;
   v.hidden = cfg_.critic_hidden;
   v.out = 1;
   v.head_gain = 1.0;
   critic_ = nn::Mlp(v, gen_);
   log_std_ = torch::full({act_dim_}, cfg_.log_std_init).requires_grad_(true);
-  auto params = actor_->parameters();
-  for (auto& p : critic_->parameters()) params.push_back(p);
-  params.push_back(log_std_);
-  opt_ = nn::make_adam(params, {cfg_.lr, 0.9, 0.999, cfg_.adam_eps});
+  params_ = actor_->parameters();
+  for (auto& p : critic_->parameters()) params_.push_back(p);
+  params_.push_back(log_std_);
+  auto layout = actor_net_.tensor_sizes();
+  const auto critic_layout =
+      nn::DenseMlp(
+          {static_cast<int>(obs_dim_), std::vector<int>(v.hidden.begin(), v.hidden.end()), 1, v.activation})
+          .tensor_sizes();
+  layout.insert(layout.end(), critic_layout.begin(), critic_layout.end());
+  layout.push_back({act_dim_});
+  flat_ = nn::FlatParams(params_, layout);
+  grad_ = nn::attach_flat_grads(params_);
+  opt_ = nn::DenseAdam(flat_.size(), {cfg_.lr, 0.9, 0.999, cfg_.adam_eps});
   state_.explore = Rng::derive(seed, "ppo/explore");
   state_.pending_action.assign(static_cast<size_t>(act_dim_), 0.0f);
   const auto h = static_cast<size_t>(cfg_.horizon);
@@ -168,7 +177,7 @@ PpoAgent::PpoAgent(const EnvSpec& spec, const PpoConfig& cfg, uint64_t seed)
   fields_.module("agent/actor", *actor_)
       .module("agent/critic", *critic_)
       .tensor("agent/log_std", log_std_)
-      .optimizer("agent/opt/all", *opt_)  // one Adam over actor, critic and log-std
+      .adam("agent/opt/all", params_, opt_)  // one Adam over actor, critic and log-std
       .renamed_from("agent/opt")
       .generator("agent/generator", gen_)
       .object("agent/obs_rms", obs_rms_)
@@ -201,7 +210,8 @@ void PpoAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
     throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
                      std::to_string(obs_dim_));
   normalized(obs, norm_);
-  const float* m = actor_net_.forward(actor_params_.data(), norm_.data(), 1, act_tape_);
+  const float* m =
+      actor_net_.forward(flat_.data(), norm_.data(), 1, act_tape_);  // the actor is first in flat_
   const float* ls = log_std_.data_ptr<float>();
   for (int64_t i = 0; i < act_dim_; ++i) {
     double a = m[i];
@@ -273,11 +283,16 @@ UpdateStats PpoAgent::update() {
         break;
       }
       const auto loss = l.policy - cfg_.ent_coef * nn::gaussian_entropy(log_std_) + cfg_.vf_coef * l.value;
-      opt_->zero_grad();
+      grad_.zero_();
       loss.backward();
-      if (cfg_.max_grad_norm > 0.0)
-        torch::nn::utils::clip_grad_norm_(opt_->param_groups()[0].params(), cfg_.max_grad_norm);
-      opt_->step();
+      if (params_.front().grad().data_ptr() != grad_.data_ptr())
+        throw std::logic_error("PpoAgent: a gradient left its flat buffer");
+      if (cfg_.max_grad_norm > 0.0) {  // torch::nn::utils::clip_grad_norm_ over the one buffer
+        const double norm = grad_.norm().item<double>();
+        const double coef = cfg_.max_grad_norm / (norm + 1e-6);
+        if (coef < 1.0) grad_.mul_(coef);
+      }
+      opt_.step(flat_.values(), {grad_.data_ptr<float>(), flat_.size()});
       pg_sum += l.policy.item<double>();
       v_sum += l.value.item<double>();
       kl_sum += last_kl;
