@@ -50,30 +50,12 @@ bool blas_runs_avx2(const std::string& core) {
 
 // DYNAMIC_ARCH OpenBLAS picks its kernel table once, at load, from OPENBLAS_CORETYPE or cpuid;
 // gotoblas_dynamic_quit + gotoblas_dynamic_init re-run that choice (safe while no BLAS call is in flight).
-bool switch_blas_to_skylakex() {
+// Re-runs it with OPENBLAS_CORETYPE = core, then restores the variable: child processes (finerl grid's runs)
+// make their own choice from the same variables. False if this BLAS cannot switch.
+bool select_blas_core(const std::string& core) {
   auto quit = reinterpret_cast<VoidFn>(dlsym(RTLD_DEFAULT, "gotoblas_dynamic_quit"));
   auto init = reinterpret_cast<VoidFn>(dlsym(RTLD_DEFAULT, "gotoblas_dynamic_init"));
-  // Without the table, gotoblas_dynamic_init finds no kernels for the name and exits the process.
-  if (quit == nullptr || init == nullptr || dlsym(RTLD_DEFAULT, "gotoblas_SKYLAKEX") == nullptr) return false;
-  const char* user = std::getenv("OPENBLAS_CORETYPE");
-  const std::string saved = user != nullptr ? user : "";
-  setenv("OPENBLAS_CORETYPE", "SkylakeX", 1);
-  quit();
-  init();
-  // Child processes (finerl grid's runs) make their own choice from the same variables.
-  if (user != nullptr) {
-    setenv("OPENBLAS_CORETYPE", saved.c_str(), 1);
-  } else {
-    unsetenv("OPENBLAS_CORETYPE");
-  }
-  return true;
-}
-
-// Puts OpenBLAS back on the kernel set it chose at load (after a failed self-check).
-void switch_blas_back(const std::string& core) {
-  auto quit = reinterpret_cast<VoidFn>(dlsym(RTLD_DEFAULT, "gotoblas_dynamic_quit"));
-  auto init = reinterpret_cast<VoidFn>(dlsym(RTLD_DEFAULT, "gotoblas_dynamic_init"));
-  if (quit == nullptr || init == nullptr || core.empty()) return;
+  if (quit == nullptr || init == nullptr || core.empty()) return false;
   const char* user = std::getenv("OPENBLAS_CORETYPE");
   const std::string saved = user != nullptr ? user : "";
   setenv("OPENBLAS_CORETYPE", core.c_str(), 1);
@@ -84,6 +66,13 @@ void switch_blas_back(const std::string& core) {
   } else {
     unsetenv("OPENBLAS_CORETYPE");
   }
+  return true;
+}
+
+bool switch_blas_to_skylakex() {
+  // Without the table, gotoblas_dynamic_init finds no kernels for the name and exits the process.
+  if (dlsym(RTLD_DEFAULT, "gotoblas_SKYLAKEX") == nullptr) return false;
+  return select_blas_core("SkylakeX");
 }
 
 // sgemm of the switched kernels against a double-precision loop: shapes that are not multiples of any blocking,
@@ -186,7 +175,7 @@ CpuKernelInfo configure_cpu_kernels() {
     if (to_lower(info.blas_core) != "skylakex") {
       info.note = "OpenBLAS kept " + info.blas_core;
     } else if (!sgemm_self_check()) {
-      switch_blas_back(info.blas_core_before);
+      select_blas_core(info.blas_core_before);  // back to the kernel set OpenBLAS chose at load
       info.blas_core = blas_core_name();
       info.note = "OpenBLAS's SkylakeX sgemm failed the self-check here: kept " + info.blas_core;
     }

@@ -89,6 +89,27 @@ TEST_P(Baseline, SaveLoadResumesExactly) {
   }
 }
 
+// Same seed, same thread count: the same actions and update statistics to the bit (two agents in one process,
+// each with its own env), on whichever network engine the agent runs.
+TEST_P(Baseline, SameSeedGivesTheSameNumbers) {
+  const std::string algo = GetParam();
+  const Config cfg = small_config(algo);
+  std::vector<float> acts[2];
+  std::vector<UpdateStats> stats[2];
+  for (int r = 0; r < 2; ++r) {
+    auto env = make_env("Pendulum");
+    auto agent = make(algo, env->spec(), cfg, 7);
+    test::Loop loop(*env, *agent, 11);
+    loop.run(400, &acts[r], &stats[r]);
+  }
+  ASSERT_EQ(acts[0], acts[1]) << algo;
+  ASSERT_FALSE(stats[0].empty());
+  ASSERT_EQ(stats[0].size(), stats[1].size());
+  for (size_t k = 0; k < stats[0].size(); ++k)
+    for (size_t j = 0; j < stats[0][k].values.size(); ++j)
+      ASSERT_EQ(stats[0][k].values[j].second, stats[1][k].values[j].second) << algo << " update " << k;
+}
+
 TEST_P(Baseline, PolicySaveLoadAndExport) {
   const std::string algo = GetParam();
   auto env = make_env("Pendulum");

@@ -33,7 +33,9 @@ class DenseTwinQ {
 
 // A loss summed in double, reported as the float32 value a LibTorch loss would have: beyond float's range it is
 // inf, which the trainer's divergence check (non-finite loss) stops on.
-inline double as_float32(double loss) { return static_cast<double>(static_cast<float>(loss)); }
+inline double as_float32(double loss) {
+  return static_cast<double>(static_cast<float>(loss));
+}
 
 // out[b] = [s_b, a_b]: the rows of a critic input.
 void join_rows(const float* s, const float* a, int64_t batch, int64_t obs_dim, int64_t act_dim, float* out);
