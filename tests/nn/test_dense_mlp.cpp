@@ -672,3 +672,82 @@ TEST(DenseAdamCheckpoint, OtherArchitectureIsACheckpointError) {
 }
 
 }  // namespace
+
+// ---- the one tanh of finerl's networks, and gradients accumulated into one flat buffer
+
+TEST(FastTanh, MatchesTorchTanhAndItsGradient) {
+  auto gen = nn::make_generator(21);
+  const auto x0 = torch::randn({37, 300}, gen) * 4.0;  // saturated units included
+  auto x1 = x0.clone().requires_grad_(true), x2 = x0.clone().requires_grad_(true);
+  const auto g = torch::randn({37, 300}, gen);
+  const auto y1 = nn::fast_tanh(x1), y2 = torch::tanh(x2);
+  const double forward = (y1 - y2).abs().max().item<double>();
+  EXPECT_LE(forward, 5e-7) << "fast_tanh vs torch::tanh";  // a few ulp of values near 1
+  y1.backward(g);
+  y2.backward(g);
+  const double backward = (x1.grad() - x2.grad()).abs().max().item<double>();
+  EXPECT_LE(backward, 1e-6 * g.abs().max().item<double>()) << "d tanh";
+  std::printf("[ worst    ] fast_tanh vs torch::tanh: forward %.3g, backward %.3g\n", forward, backward);
+  // The engine's tanh_array is the same function, bit for bit.
+  std::vector<float> y(static_cast<size_t>(x0.numel()));
+  nn::tanh_array(x0.contiguous().data_ptr<float>(), y.data(), y.size());
+  EXPECT_EQ(max_abs_diff(y, to_vector(y1)), 0.0);
+  // Under no-grad (acting, targets) it needs no graph.
+  torch::NoGradGuard no_grad;
+  EXPECT_FALSE(nn::fast_tanh(x0).requires_grad());
+}
+
+TEST(FlatGrads, BackwardAccumulatesInPlaceIntoTheBuffer) {
+  nn::MlpSpec spec;
+  spec.in = 5;
+  spec.hidden = {7, 3};
+  spec.out = 2;
+  spec.activation = nn::Activation::Tanh;
+  auto gen = nn::make_generator(3);
+  nn::Mlp flat(spec, gen), ref(spec, gen);
+  nn::hard_update(*ref, *flat);
+  const nn::DenseMlp dense({5, {7, 3}, 2, nn::Activation::Tanh});
+  nn::FlatParams values(*flat, dense.tensor_sizes());
+  auto grads = nn::attach_flat_grads(*flat);
+  ASSERT_EQ(grads.numel(), static_cast<int64_t>(dense.size()));
+  const auto x = torch::randn({11, 5}, gen);
+  for (int pass = 1; pass <= 2; ++pass) {  // the second backward adds onto the first
+    flat->forward(x).pow(2).sum().backward();
+    ref->forward(x).pow(2).sum().backward();
+    std::vector<torch::Tensor> ref_grads;
+    for (const auto& p : ref->parameters()) ref_grads.push_back(p.grad());
+    const auto want = concat(ref_grads);
+    EXPECT_LE(max_abs_diff(to_vector(grads), want), 1e-6) << "pass " << pass;
+    // Every .grad() is still a view into the buffer (nothing was re-allocated).
+    int64_t off = 0;
+    for (const auto& p : flat->parameters()) {
+      EXPECT_EQ(p.grad().data_ptr<float>(), grads.data_ptr<float>() + off);
+      off += p.numel();
+    }
+  }
+  grads.zero_();
+  for (const auto& p : flat->parameters()) EXPECT_EQ(p.grad().abs().sum().item<float>(), 0.0f);
+}
+
+TEST(FlatParams, ATensorListWithAFreeTensorIsOneBuffer) {
+  // PPO's case: an actor's parameters, then a free log-std tensor, in one buffer.
+  nn::MlpSpec spec;
+  spec.in = 3;
+  spec.hidden = {4};
+  spec.out = 2;
+  auto gen = nn::make_generator(5);
+  nn::Mlp actor(spec, gen);
+  auto log_std = torch::full({2}, -0.5).requires_grad_(true);
+  auto params = actor->parameters();
+  params.push_back(log_std);
+  auto layout = nn::DenseMlp({3, {4}, 2, nn::Activation::Tanh}).tensor_sizes();
+  layout.push_back({2});
+  const auto before = concat(params);
+  nn::FlatParams flat(params, layout);
+  EXPECT_EQ(max_abs_diff(flat.values(), before), 0.0);
+  flat.values().back() = 1.25f;  // the last entry is log_std[1]
+  EXPECT_EQ(log_std[1].item<float>(), 1.25f);
+  auto grads = nn::attach_flat_grads(params);
+  (log_std * 3.0).sum().backward();
+  EXPECT_EQ(grads[grads.numel() - 1].item<float>(), 3.0f);
+}

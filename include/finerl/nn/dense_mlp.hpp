@@ -83,7 +83,7 @@ struct DenseAdam {
   void step(std::span<float> params, std::span<const float> grads);
 };
 
-// y = tanh(x) elementwise, vectorised (Eigen's rational approximation: within 2.4e-7 of std::tanh in float,
+// y = tanh(x) elementwise, vectorised (Eigen's rational approximation: within 3e-7 of std::tanh in float,
 // 2.4x faster than LibTorch 1.13's AVX2 tanh on this project's machine). x and y may be the same buffer. The one
 // tanh of finerl's networks: DenseMlp and nn::Mlp (through nn::fast_tanh) both use it, so acting on the engine
 // and training through LibTorch compute the same activations.
