@@ -14,6 +14,17 @@ option(FINERL_BUILD_TESTS "Build the test suite" ON)
 option(FINERL_BUILD_BENCH "Build the Google Benchmarks" ON)
 option(FINERL_WERROR "Treat warnings as errors" OFF)
 
+# Sanitizers for every target (docs/testing.md, "Sanitizer build"): e.g. -DFINERL_SANITIZE=address,undefined.
+# UBSan findings abort the test (no recovery), so a report fails the run like an assertion.
+set(FINERL_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every finerl target (empty: none)")
+if(FINERL_SANITIZE)
+  add_compile_options(-fsanitize=${FINERL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FINERL_SANITIZE})
+  if(FINERL_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
 include(GNUInstallDirs)
 include(cmake/finerl_helpers.cmake)
 

@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # No "Entering/Leaving directory" lines from the makes that `cmake --build` runs (exported through MAKEFLAGS).
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps configure build test demo bench clean format check-format
+.PHONY: all deps configure build test demo bench clean format check-format sanitize
 
 all: build
 
@@ -31,6 +31,19 @@ demo: configure
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done
+
+# ASan + UBSan build of the test binaries that do not link LibTorch, in $(SANITIZE_BUILD); runs them
+# (docs/testing.md). Any sanitizer report fails the run.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_TESTS ?= test_core test_replay test_explore test_env test_mujoco test_train
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINERL_SANITIZE=address,undefined \
+	  -DFINERL_BUILD_BENCH=OFF
+	cmake --build $(SANITIZE_BUILD) -j$(JOBS) --target $(SANITIZE_TESTS)
+	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) \
+	  -R "^($(shell echo $(SANITIZE_TESTS) | tr ' ' '|'))$$"
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
