@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "finerl/core/archive.hpp"
+#include "finerl/core/error.hpp"
 
 namespace finerl {
 
@@ -41,6 +42,13 @@ struct UpdateSchedule {
   int64_t update_every = 1;
   int64_t updates_per_call = 1;
 };
+
+// act()'s input check: UsageError naming both sizes when obs does not have `dim` entries.
+inline void check_observation_size(std::span<const float> obs, int64_t dim) {
+  if (static_cast<int64_t>(obs.size()) != dim)
+    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
+                     std::to_string(dim));
+}
 
 class Agent {
  public:

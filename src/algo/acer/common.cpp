@@ -166,9 +166,7 @@ UpdateSchedule AcerCore::schedule() const {
 }
 
 void AcerCore::actor_mean(std::span<const float> obs, std::span<float> out) {
-  if (static_cast<int>(obs.size()) != obs_dim)
-    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
-                     std::to_string(obs_dim));
+  check_observation_size(obs, obs_dim);
   const float* y = actor_net.forward(actor_params.data(), obs.data(), 1, act_tape);
   std::copy_n(y, act_dim, out.data());
 }

@@ -206,9 +206,7 @@ void PpoAgent::normalized(std::span<const float> obs, std::span<float> out) cons
 
 void PpoAgent::act(std::span<const float> obs, bool explore, std::span<float> action) {
   if (explore && cfg_.normalize_obs) obs_rms_.update(obs);  // VecNormalize order: update, then normalise
-  if (static_cast<int64_t>(obs.size()) != obs_dim_)
-    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
-                     std::to_string(obs_dim_));
+  check_observation_size(obs, obs_dim_);
   normalized(obs, norm_);
   const float* m =
       actor_net_.forward(flat_.data(), norm_.data(), 1, act_tape_);  // the actor is first in flat_

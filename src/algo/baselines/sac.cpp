@@ -159,9 +159,7 @@ void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
       return;
     }
   }
-  if (static_cast<int64_t>(obs.size()) != obs_dim_)
-    throw UsageError("observation has " + std::to_string(obs.size()) + " entries, the agent expects " +
-                     std::to_string(obs_dim_));
+  check_observation_size(obs, obs_dim_);
   const float* p = actor_net_.forward(actor_params_.data(), obs.data(), 1, ws_->act);  // [mean, log_std]
   for (int64_t i = 0; i < act_dim_; ++i) {
     double u = p[i];
