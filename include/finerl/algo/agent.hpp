@@ -6,8 +6,9 @@
 // The Trainer drives an agent like this (see train/trainer.cpp):
 //   on_episode_start(); loop { act(obs, explore=true, a); env.step(a); observe(transition);
 //                             if (step >= learning_starts && step % update_every == 0) update(); }
-// Evaluation calls act(obs, explore=false, a) on a separate env; it must not touch exploration state or
-// random streams used for training.
+// Evaluation calls on_test_episode_start(); loop { act(obs, explore=false, a); env.step(a);
+// if (observe_test(next_obs, terminated, truncated)) end the episode; } on a separate env; it must not touch
+// exploration state or random streams used for training.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -74,6 +75,28 @@ class Agent {
   virtual void load_policy(const Archive& ar) = 0;
   // Deployment export (TorchScript-loadable weights file); default: not supported.
   virtual bool export_policy(const std::string& /*path*/) const { return false; }
+
+  // ---- hooks for agents that end episodes themselves (goal-conditioned hierarchies); flat agents keep the
+  // defaults ----
+
+  // Hierarchies end an episode when the top level has spent its budget of subgoals (HAC: Levy et al.,
+  // "Learning Multi-Level Hierarchies with Hindsight", ICLR 2019, H attempts per level; "graph done" in the
+  // reference code of HiTS: Guertler et al., "Hierarchical Reinforcement Learning with Timed Subgoals", NeurIPS
+  // 2021). Asked after every observe() in training: true makes the trainer end the episode there, as a
+  // truncation (counted as a finished training episode with its return; the env is reset before the next
+  // step). The agent has already treated that transition as its episode's last.
+  virtual bool ended_episode() const { return false; }
+  // Test episodes (evaluation, render, any deterministic rollout): called before the first act(explore=false)
+  // of each; it must not touch training state or random streams used for training.
+  virtual void on_test_episode_start() {}
+  // Called after each env step of a test episode with the step's result (the agent may update its test-time
+  // controller, e.g. a hierarchy's current subgoal); returns true when the agent ends the episode itself.
+  virtual bool observe_test(std::span<const float> /*next_obs*/, bool /*terminated*/, bool /*truncated*/) {
+    return false;
+  }
+  // The live subgoals of the test-time controller, top level first, each in the env's subgoal layout (native
+  // units), for pictures. Empty for flat agents.
+  virtual std::vector<std::vector<float>> test_subgoals() const { return {}; }
 };
 
 }  // namespace finerl
