@@ -27,6 +27,18 @@ std::vector<EnvFactoryEntry> build_registry() {
   return all;
 }
 
+// env.goal_view = hierarchy changes a goal task's observation; other envs have no goals to show.
+void check_goal_view(const EnvFactoryEntry& entry, const EnvOptions& opts) {
+  if (opts.goal_view == GoalView::Flat) return;
+  std::string known;
+  for (const auto& g : goal::goal_task_registry()) {
+    if (g.name == entry.name) return;
+    known += (known.empty() ? "" : ", ") + g.name;
+  }
+  throw UsageError("env.goal_view = hierarchy needs a goal task, and " + entry.name +
+                   " is not one; the goal tasks: " + known);
+}
+
 }  // namespace
 
 const std::vector<EnvFactoryEntry>& env_registry() {
@@ -73,6 +85,9 @@ EnvOptions env_options_from_config(const Config& config) {
   o.max_episode_steps = static_cast<int>(
       config.get_int("env.max_episode_steps", o.max_episode_steps, Range::closed(-1, 2147483647.0)));
   o.rescale_actions = config.get_bool("env.rescale_actions", o.rescale_actions);
+  o.goal_view = config.get_string("env.goal_view", "flat", {"flat", "hierarchy"}) == "hierarchy"
+                    ? GoalView::Hierarchy
+                    : GoalView::Flat;
   return o;
 }
 
@@ -88,6 +103,7 @@ std::unique_ptr<Env> wrap_env(std::unique_ptr<Env> bare, const EnvOptions& opts)
 std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& opts) {
   const EnvFactoryEntry& entry = find_env(name);
   validate_env_options(opts);
+  check_goal_view(entry, opts);
   return wrap_env(entry.make(opts), opts);
 }
 

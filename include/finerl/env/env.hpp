@@ -61,12 +61,26 @@ class Env {
   virtual void set_state(std::span<const double> state) = 0;
   // Offscreen rendering; returns false when the env cannot render.
   virtual bool render(int /*width*/, int /*height*/, Frame& /*out*/) { return false; }
+  // The same picture with a hierarchy's live subgoals drawn in (each in the goal task's subgoal layout,
+  // native units; docs/envs-goal.md, "Pictures"). Envs without subgoals ignore them: the default is render().
+  virtual bool render_with_subgoals(int width, int height, std::span<const std::vector<float>> /*subgoals*/,
+                                    Frame& out) {
+    return render(width, height, out);
+  }
 };
+
+// What a goal task's env observes (docs/envs-goal.md, "The hierarchy view"):
+//  * Flat: [desired_goal, observation], the input of a flat agent (and of the reference code's top level);
+//  * Hierarchy: [desired_goal, observation, achieved_goal, f(s)], all a goal-conditioned hierarchy needs to
+//    run as an ordinary Agent (goal/flat_goal_env.hpp, hierarchy_obs_layout).
+// Other envs accept only Flat.
+enum class GoalView { Flat, Hierarchy };
 
 struct EnvOptions {
   int time_divisor = 1;         // docs/envs.md, "Time divisor d": physics dt / d, limit x d, reward / d
   int max_episode_steps = -1;   // -1: the env's default (x time_divisor); 0: no limit
   bool rescale_actions = true;  // wrap so the agent acts in [-1, 1]
+  GoalView goal_view = GoalView::Flat;  // goal tasks only (env.goal_view: flat | hierarchy)
 };
 
 // Creates a registered env ("Pendulum", "HalfCheetah", "Hopper-v4" ...). Unknown names throw UsageError

@@ -18,7 +18,9 @@ const EnvFactoryEntry& find_env(const std::string& name);
 // Throws ConfigError naming the key if an option is out of range:
 //   "env.time_divisor = 0 is out of range: must be in [1, 1000000]", env.max_episode_steps >= -1.
 void validate_env_options(const EnvOptions& opts);
-// Reads env.time_divisor (default 1), env.max_episode_steps (-1) and env.rescale_actions (true), validated.
+// Reads env.time_divisor (default 1), env.max_episode_steps (-1), env.rescale_actions (true) and
+// env.goal_view (flat | hierarchy; flat), validated. make_env() refuses goal_view = hierarchy for an env that
+// is not a goal task (UsageError naming env.goal_view and listing the goal tasks).
 EnvOptions env_options_from_config(const Config& config);
 // Adds the wrappers make_env() adds to a bare env: TimeLimit (limit 0: none), then RescaleAction.
 std::unique_ptr<Env> wrap_env(std::unique_ptr<Env> bare, const EnvOptions& opts);

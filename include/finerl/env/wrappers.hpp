@@ -35,6 +35,10 @@ class EnvWrapper : public Env {
   std::vector<double> get_state() const override { return inner_->get_state(); }
   void set_state(std::span<const double> state) override { inner_->set_state(state); }
   bool render(int width, int height, Frame& out) override { return inner_->render(width, height, out); }
+  bool render_with_subgoals(int width, int height, std::span<const std::vector<float>> subgoals,
+                            Frame& out) override {
+    return inner_->render_with_subgoals(width, height, subgoals, out);
+  }
   Env& inner() { return *inner_; }
   const Env& inner() const { return *inner_; }
 

@@ -77,7 +77,7 @@ std::vector<EnvFactoryEntry> goal_tasks() {
   for (const auto& e : goal::goal_task_registry())
     out.push_back(
         {e.name, e.aliases, e.description, [name = e.name](const EnvOptions& o) -> std::unique_ptr<Env> {
-           return std::make_unique<goal::FlatGoalEnv>(goal::make_goal_task(name, o));
+           return std::make_unique<goal::FlatGoalEnv>(goal::make_goal_task(name, o), o.goal_view);
          }});
   return out;
 }
