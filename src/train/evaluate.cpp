@@ -25,6 +25,7 @@ EvalResult evaluate_policy(Env& env, Agent& agent, int episodes, Rng& seeds, dou
     double ret = 0.0;
     int len = 0;
     bool success = false, has_success = false;
+    agent.on_test_episode_start();
     while (true) {
       agent.act(obs, /*explore=*/false, action);
       actions.insert(actions.end(), action.begin(), action.end());
@@ -38,7 +39,10 @@ EvalResult evaluate_policy(Env& env, Agent& agent, int episodes, Rng& seeds, dou
           success = success || term.value > 0.5;
         }
       }
-      if (r.terminated || r.truncated) break;
+      // After every step, also the last: the agent may end the episode itself (a hierarchy's test-time
+      // controller whose top level spent its subgoal budget).
+      const bool agent_ended = agent.observe_test(obs, r.terminated, r.truncated);
+      if (r.terminated || r.truncated || agent_ended) break;
     }
     res.returns.push_back(ret);
     len_sum += len;

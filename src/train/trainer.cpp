@@ -109,6 +109,7 @@ TrainerOptions TrainerOptions::from(const Config& c, const EnvSpec& spec,
   // Papers' protocol: every 30000 env steps at d = 1 (x d); short classic-control tasks: every 2000 (x d).
   const int64_t default_eval = (spec.max_episode_steps >= 1000 * d ? 30'000 : 2'000) * d;
   o.eval_every = c.get_int("train.eval_every", default_eval, Range::non_negative());
+  o.eval_every_episodes = c.get_int("train.eval_every_episodes", 0, Range::non_negative());
   o.eval_episodes = static_cast<int>(c.get_int("train.eval_episodes", 5, Range::closed(1, 1000)));
   o.evaluate = c.get_bool("train.evaluate", true);
   o.checkpoint_every = c.get_int("train.checkpoint_every", o.eval_every, Range::non_negative());
@@ -144,7 +145,7 @@ Trainer::Trainer(Env& env, Env& eval_env, Agent& agent, TrainerOptions opts)
   if (opts_.progress == ProgressMode::None) tty_ = false;
 }
 
-void Trainer::step_once() {
+bool Trainer::step_once() {
   if (!state_.in_episode) {
     const auto o = env_.reset(state_.reset_rng.next_u64());
     std::copy(o.begin(), o.end(), state_.obs.begin());
@@ -163,10 +164,14 @@ void Trainer::step_once() {
     next_obs_[i] = r.obs[i];
   }
   agent_.observe(Transition{state_.obs, action_, r.reward, r.terminated, r.truncated, next_obs_});
+  // An agent that ends episodes itself (a hierarchy whose top level spent its subgoal budget): a truncation
+  // here, the env is reset before the next step.
+  const bool agent_ended = agent_.ended_episode();
   ++state_.env_step;
   state_.episode_return += r.reward;
   ++state_.episode_length;
-  if (r.terminated || r.truncated) {
+  const bool episode_ended = r.terminated || r.truncated || agent_ended;
+  if (episode_ended) {
     ++state_.episodes;
     state_.train_return_sum += state_.episode_return;
     ++state_.train_returns;
@@ -185,6 +190,7 @@ void Trainer::step_once() {
       last_update_ = std::move(st);
     }
   }
+  return episode_ended;
 }
 
 std::string Trainer::last_losses() const {
@@ -444,9 +450,13 @@ TrainOutcome Trainer::run_loop() {
     log_line(fmt::format("session start at env step {}: {}", state_.env_step, opts_.machine));
   if (state_.evaluations == 0) record_row();  // evaluation at step 0
   while (state_.env_step < opts_.total_steps) {
-    step_once();
+    const bool episode_ended = step_once();
     if (state_.env_step == abort_step) std::_Exit(137);
-    if (opts_.eval_every > 0 && state_.env_step % opts_.eval_every == 0) record_row();
+    if (opts_.eval_every_episodes > 0) {
+      if (episode_ended && state_.episodes % opts_.eval_every_episodes == 0) record_row();
+    } else if (opts_.eval_every > 0 && state_.env_step % opts_.eval_every == 0) {
+      record_row();
+    }
     if (opts_.checkpoint_every > 0 && state_.env_step % opts_.checkpoint_every == 0) write_checkpoint();
     if (stop_requested()) {
       if (tty_) std::fputs("\n", stderr);

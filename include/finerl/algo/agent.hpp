@@ -81,9 +81,9 @@ class Agent {
 
   // Hierarchies end an episode when the top level has spent its budget of subgoals (HAC: Levy et al.,
   // "Learning Multi-Level Hierarchies with Hindsight", ICLR 2019, H attempts per level; "graph done" in the
-  // reference code of HiTS: Guertler et al., "Hierarchical Reinforcement Learning with Timed Subgoals", NeurIPS
-  // 2021). Asked after every observe() in training: true makes the trainer end the episode there, as a
-  // truncation (counted as a finished training episode with its return; the env is reset before the next
+  // reference code of HiTS: Guertler et al., "Hierarchical Reinforcement Learning with Timed Subgoals",
+  // NeurIPS 2021). Asked after every observe() in training: true makes the trainer end the episode there, as
+  // a truncation (counted as a finished training episode with its return; the env is reset before the next
   // step). The agent has already treated that transition as its episode's last.
   virtual bool ended_episode() const { return false; }
   // Test episodes (evaluation, render, any deterministic rollout): called before the first act(explore=false)

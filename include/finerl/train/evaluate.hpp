@@ -1,6 +1,8 @@
 #pragma once
 // The papers' test protocol: N episodes with the deterministic policy A(s) (no noise, no sustain) on an env
-// instance of its own, each reset from a seed of the caller's evaluation stream. Also measures action
+// instance of its own, each reset from a seed of the caller's evaluation stream, each begun with
+// agent.on_test_episode_start() and ended at the env's terminated/truncated or when agent.observe_test(),
+// called after every step, returns true (algo/agent.hpp). Also measures action
 // smoothness (mean ||a_t - a_{t-1}||^2 and the share of spectral energy above a cutoff, train/smoothness.hpp)
 // and the success rate for tasks whose info() reports a "success" term.
 #include <vector>

@@ -1,10 +1,10 @@
 #pragma once
 // The Trainer: runs an agent on an env for a budget of env steps with the papers' evaluation protocol
-// (deterministic test episodes on a separate env instance at step 0 and every `eval_every` steps), writes the
-// run folder (docs/usage.md, "The run folder"), checkpoints atomically every `checkpoint_every` steps and on
-// SIGINT/SIGTERM, and resumes exactly: everything the loop mutates lives in TrainerState, which the
-// checkpoint serialises whole together with the agent's and the env's state, so a resumed run writes the same
-// metrics as an uninterrupted one.
+// (deterministic test episodes on a separate env instance at step 0 and every `eval_every` steps, or after
+// every `eval_every_episodes`-th training episode), writes the run folder (docs/usage.md, "The run folder"),
+// checkpoints atomically every `checkpoint_every` steps and on SIGINT/SIGTERM, and resumes exactly:
+// everything the loop mutates lives in TrainerState, which the checkpoint serialises whole together with the
+// agent's and the env's state, so a resumed run writes the same metrics as an uninterrupted one.
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -25,6 +25,10 @@ enum class ProgressMode { Auto, Tty, Plain, None };
 struct TrainerOptions {
   int64_t total_steps = 100'000;
   int64_t eval_every = 10'000;  // 0: evaluate only at the start and the end
+  // > 0: evaluate after every K-th finished training episode instead of every `eval_every` env steps (still
+  // at step 0 and at the end): a test schedule counted in training episodes, for goal-conditioned hierarchies,
+  // whose episodes have no fixed length.
+  int64_t eval_every_episodes = 0;
   int eval_episodes = 5;
   bool evaluate = true;          // false: no evaluation at all (metrics rows carry NaN returns)
   int64_t checkpoint_every = 0;  // 0: checkpoint only at the end and on signals
@@ -75,7 +79,7 @@ class Trainer {
 
  private:
   TrainOutcome run_loop();
-  void step_once();
+  bool step_once();  // true when a training episode ended at this step
   void check_action() const;
   void check_losses(const UpdateStats& s) const;
   std::string last_losses() const;
