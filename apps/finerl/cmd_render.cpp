@@ -1,6 +1,7 @@
-// finerl render: plays a trained run's deterministic policy and writes an H.264 MP4 (through ffmpeg) and/or
-// one frame as PNG. Frames are rendered offscreen (OSMesa) every `stride` env steps so that the video plays
-// in real time at no more than --fps frames per second, whatever the time divisor.
+// finerl render: plays a trained run's deterministic policy (test episodes, as evaluate_policy runs them) and
+// writes an H.264 MP4 (through ffmpeg) and/or one frame as PNG; goal tasks show the agent's live subgoals.
+// Frames are rendered offscreen (OSMesa) every `stride` env steps so that the video plays in real time at no
+// more than --fps frames per second, whatever the time divisor.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -105,7 +106,8 @@ int run_render(const RenderArgs& a) {
     const bool video_frame = video && (step % stride == 0 || done);
     const bool still_frame = !still_done && (step >= frame_step || done);
     if (!video_frame && !still_frame) return;
-    if (!env.render(a.width, a.height, frame))
+    // A hierarchy's live subgoals are drawn in (goal tasks; other envs ignore them, flat agents have none).
+    if (!env.render_with_subgoals(a.width, a.height, r.agent->test_subgoals(), frame))
       throw EnvError("env " + r.env_name +
                      " cannot render (no offscreen GL context: is libOSMesa installed?)");
     if (video_frame) video->write(frame);
@@ -129,7 +131,7 @@ int run_render(const RenderArgs& a) {
   };
   for (int ep = 0; ep < (video ? a.episodes : 1); ++ep) {
     std::span<const float> obs = env.reset(seeds.derive_seed());
-    r.agent->on_episode_start();
+    r.agent->on_test_episode_start();  // a test episode, as in evaluate_policy (train/evaluate.hpp)
     double ret = 0.0;
     int step = 0;
     grab(step, false);
@@ -139,7 +141,9 @@ int run_render(const RenderArgs& a) {
       obs = s.obs;
       ret += s.reward;
       ++step;
-      done = s.terminated || s.truncated;
+      // The agent may end the episode itself (a hierarchy whose top level spent its subgoal budget).
+      const bool agent_ended = r.agent->observe_test(obs, s.terminated, s.truncated);
+      done = s.terminated || s.truncated || agent_ended;
       grab(step, done);
     }
     returns.push_back(ret);

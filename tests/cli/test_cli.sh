@@ -133,6 +133,17 @@ expect 1 "time divisor is '2' in the checkpoint, '1' in this run" -- "$FINERL" e
   grep -q "reward_scale: 30" "$T/alias/config.yaml" && echo "ok: preset by_env section found through an env alias" ||
   { echo "FAIL: preset by_env section not applied for hopper-v4"; fail=1; }
 
+# env.goal_view: hierarchy only for goal tasks (a flat agent trains on that view too, and render draws it).
+expect 2 "env.goal_view = hierarchy needs a goal task, and Pendulum is not one; the goal tasks: Drawbridge" -- \
+  "$FINERL" train --algo random --set env.goal_view=hierarchy --out "$T/a"
+expect 2 "env.goal_view = tree is not allowed: must be one of flat, hierarchy" -- \
+  "$FINERL" train --algo random --env Drawbridge --set env.goal_view=tree --out "$T/a"
+"$FINERL" train --algo random --env Drawbridge --set env.goal_view=hierarchy --steps 10 --out "$T/hview" $Q \
+  2>/dev/null && grep -q "goal_view: hierarchy" "$T/hview/config.yaml" &&
+  "$FINERL" render --run "$T/hview" --frame "$T/hview.png" --width 64 --height 32 >/dev/null 2>&1 &&
+  [ -s "$T/hview.png" ] && echo "ok: env.goal_view=hierarchy trains and renders on Drawbridge" ||
+  { echo "FAIL: env.goal_view=hierarchy on Drawbridge"; fail=1; }
+
 # A diverging run stops at once: exit 1, the step and the losses in the message, status.json says failed.
 expect 1 "training diverged at env step" -- "$FINERL" train --algo sac --env Pendulum --steps 3000 --threads 1 \
   --set sac.actor_lr=1e6 --out "$T/nan" $Q
