@@ -45,6 +45,7 @@ add_subdirectory(src/replay)
 add_subdirectory(src/explore)
 add_subdirectory(src/nn)
 add_subdirectory(src/algo)
+add_subdirectory(src/hrl)
 add_subdirectory(src/train)
 add_subdirectory(apps/finerl)
 
