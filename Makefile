@@ -35,7 +35,7 @@ bench: build
 # ASan + UBSan build of the test binaries that do not link LibTorch, in $(SANITIZE_BUILD); runs them
 # (docs/testing.md). Any sanitizer report fails the run.
 SANITIZE_BUILD ?= build-sanitize
-SANITIZE_TESTS ?= test_core test_replay test_explore test_env test_mujoco test_train
+SANITIZE_TESTS ?= test_core test_replay test_explore test_env test_mujoco test_train test_hrl_core
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 sanitize: deps

@@ -15,6 +15,11 @@ RunParts build_run(Config& cfg) {
   RunParts p;
   p.preset = cfg.get_string("run.preset", "");
   p.env_name = cfg.get_string("run.env", "Pendulum");
+  // Config values the algorithm needs from other sections (the hierarchies: env.goal_view = hierarchy), unless
+  // set; before any env.* key is read (a getter records its default, and has() would then be true).
+  if (cfg.has("run.algo"))
+    for (const auto& [key, value] : find_agent(cfg.get_string("run.algo", "")).config_defaults)
+      if (!cfg.has(key)) cfg.set(key, value);
   const EnvOptions eo = env_options_from_config(cfg);  // the library's reader: every env.* key, one range
   p.time_divisor = eo.time_divisor;
   if (!p.preset.empty()) {

@@ -15,8 +15,9 @@ finerl_library(finerl_algo_baselines ALIAS algo_baselines
           ${D}/baselines/td3.cpp
           ${D}/baselines/ppo.cpp ${D}/baselines/cdau.cpp ${D}/baselines/baseline_registry.cpp
   DEPS finerl_nn finerl_replay finerl_explore finerl_env)
+# The registry (composition root) also lists the hierarchies of src/hrl/ (finerl_hrl, defined after this folder).
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp
-  DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines)
+  DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines finerl_hrl)
 
 # Presets (docs/presets.md): every presets/<algo>/<name>.yaml embedded as a string into finerl_algo_acer, so a
 # run needs no preset file on disk. Regenerated when a preset file changes (re-run cmake after adding a new

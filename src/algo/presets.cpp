@@ -46,6 +46,7 @@ const std::map<std::string, Preset>& presets() {
       p.info.name = id;
       p.info.algo = p.tree.get_string("algo", "");
       p.info.description = p.tree.get_string("description", "");
+      p.info.env = p.tree.get_string("env", "");
       const std::string name = p.tree.get_string("name", "");
       const std::string folder = id.substr(0, id.find('/'));
       if (p.info.algo != folder || id != folder + "/" + name)
@@ -109,6 +110,9 @@ Config preset_config(const std::string& name, const std::string& env, int time_d
   Config out;
   apply_section(p.tree, "set.", out);
   const std::string e = canonical_env(env);
+  if (!p.info.env.empty() && canonical_env(p.info.env) != e)
+    throw UsageError("preset '" + name + "' is for the task " + p.info.env + ", not " + env +
+                     " (finerl list presets shows each preset's task)");
   apply_section(p.tree, "by_env." + e + ".all.", out);
   apply_section(p.tree, "by_env." + e + ".d" + std::to_string(time_divisor) + ".", out);
   return out;

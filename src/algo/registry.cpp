@@ -3,12 +3,15 @@
 #include <algorithm>
 
 #include "finerl/core/error.hpp"
+#include "finerl/hrl/hierarchy.hpp"
 
 namespace finerl {
 
 std::vector<AgentFactoryEntry> list_agents() {
   std::vector<AgentFactoryEntry> all;
-  for (auto family : {reference_agents, acer_family_agents, baseline_agents})
+  // The registry is the composition root: it also lists the goal-conditioned hierarchies of the layer above
+  // (hrl/), which build their levels on the baselines' SAC.
+  for (auto family : {reference_agents, acer_family_agents, baseline_agents, hrl::hrl_agents})
     for (auto& e : family()) all.push_back(std::move(e));
   return all;
 }

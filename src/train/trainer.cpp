@@ -185,8 +185,11 @@ bool Trainer::step_once() {
       UpdateStats st = agent_.update();
       ++state_.updates;
       check_losses(st);
-      accumulate(state_.stat_sums, st);
-      ++state_.stat_count;
+      // Averages over the calls that reported something (a hierarchy learns, and reports, once per episode).
+      if (!st.values.empty()) {
+        accumulate(state_.stat_sums, st);
+        ++state_.stat_count;
+      }
       last_update_ = std::move(st);
     }
   }
@@ -317,6 +320,9 @@ void Trainer::save_checkpoint(const std::string& path) const {
   ar.put_vector("trainer/stat_sums", sums);
   s.metrics.save(ar, "trainer/metrics");
   ar.put_vector("env/state", env_.get_state());
+  // The test env too: an env whose reset depends on its past (PendulumHAC steps once with the previous
+  // episode's control, as its reference does) must continue from the same past after a resume.
+  ar.put_vector("env/eval_state", eval_env_.get_state());
   agent_.save(ar);
   agent_.save_policy(ar);
   ar.write_file(path);
@@ -353,6 +359,7 @@ void Trainer::load_checkpoint(const std::string& path) {
   s.metrics.load(ar, "trainer/metrics");
   const auto env_state = ar.get_vector<double>("env/state");
   if (s.in_episode) env_.set_state(env_state);
+  if (ar.has("env/eval_state")) eval_env_.set_state(ar.get_vector<double>("env/eval_state"));  // older: none
   agent_.load(ar);
   wall_at_session_start_ = s.wall_time_s;
 }

@@ -27,6 +27,7 @@ struct PresetInfo {
   std::string name;         // "<algo>/<name>"
   std::string algo;         // registry name of the agent it configures
   std::string description;  // one line
+  std::string env;          // the task it is for ("env: Drawbridge"), empty if any; another task is refused
 };
 
 std::vector<PresetInfo> list_presets();  // sorted by name

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "finerl/algo/agent.hpp"
@@ -27,6 +28,9 @@ struct AgentFactoryEntry {
   std::string name;
   std::string description;
   std::function<std::unique_ptr<Agent>(const AgentContext&)> make;
+  // Config values the agent needs from other sections unless the user sets them (the hierarchies need the goal
+  // tasks' hierarchy view: env.goal_view = hierarchy). Applied before the env is built.
+  std::vector<std::pair<std::string, std::string>> config_defaults = {};
 };
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& ctx);

@@ -31,6 +31,11 @@ struct SacConfig {
   bool random_warmup = true;        // sac.random_warmup: uniform actions until the first update (SB3)
   double reward_scale = 1.0;        // sac.reward_scale: r -> scale * r in the critic target
   double log_std_min = -20.0, log_std_max = 2.0;
+  // Not config keys; set by the goal-conditioned hierarchies (docs/hrl.md), whose reference SAC (tianshou 0.3)
+  // clamps the Gaussian mean to [-mean_max, mean_max] (0: no clamp) and keeps every transition's next
+  // observation (each level's replay holds relabelled transitions, not trajectories).
+  double mean_max = 0.0;
+  int64_t final_obs_capacity = 0;  // ReplaySpec::final_obs_capacity (0: auto)
 
   static SacConfig from(const Config& c, const EnvSpec& spec);
 };

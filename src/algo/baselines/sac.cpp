@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "finerl/algo/dense_twin_q.hpp"
 #include "finerl/algo/sac_agent.hpp"
@@ -101,7 +102,7 @@ SacAgent::SacAgent(const EnvSpec& spec, const SacConfig& cfg, uint64_t seed)
       act_dim_(static_cast<int64_t>(spec.action.dim())),
       gen_(nn::make_generator(Rng::derive(seed, "sac/torch").next_u64())),
       replay_(ReplaySpec{cfg.buffer_size, static_cast<int>(spec.observation.dim()),
-                         static_cast<int>(spec.action.dim())}) {
+                         static_cast<int>(spec.action.dim()), 0, cfg.final_obs_capacity}) {
   nn::MlpSpec a;
   a.in = obs_dim_;
   a.hidden = cfg_.actor_hidden;
@@ -161,8 +162,9 @@ void SacAgent::act(std::span<const float> obs, bool explore, std::span<float> ac
   }
   check_observation_size(obs, obs_dim_);
   const float* p = actor_net_.forward(actor_params_.data(), obs.data(), 1, ws_->act);  // [mean, log_std]
+  const double mean_max = cfg_.mean_max > 0.0 ? cfg_.mean_max : std::numeric_limits<double>::infinity();
   for (int64_t i = 0; i < act_dim_; ++i) {
-    double u = p[i];
+    double u = std::clamp(static_cast<double>(p[i]), -mean_max, mean_max);
     if (explore) {
       const double log_std =
           std::clamp(static_cast<double>(p[act_dim_ + i]), cfg_.log_std_min, cfg_.log_std_max);
@@ -182,9 +184,10 @@ namespace {
 constexpr double kLog2 = 0.69314718055994530942;
 
 // a = tanh(mu + sigma eps), ln pi(a|s) = sum_i [N(eps_i) - ln sigma_i - ln(1 - a_i^2)] (SAC eq. 21), from the
-// actor's output [mean, log_std] rows; log_std clamped to [lo, hi]. sigma is stored when `std_out` is given.
+// actor's output [mean, log_std] rows; log_std clamped to [lo, hi], the mean to [-mean_max, mean_max]. sigma is
+// stored when `std_out` is given.
 void tanh_gaussian_rows(const float* out, const float* eps, int64_t batch, int64_t act, float lo, float hi,
-                        float* action, float* log_prob, float* std_out) {
+                        float mean_max, float* action, float* log_prob, float* std_out) {
   const float c = static_cast<float>(0.5 * nn::kLog2Pi), ln2 = static_cast<float>(kLog2);
   for (int64_t b = 0; b < batch; ++b) {
     const float* row = out + b * 2 * act;
@@ -193,7 +196,7 @@ void tanh_gaussian_rows(const float* out, const float* eps, int64_t batch, int64
       const float log_std = std::clamp(row[act + i], lo, hi);
       const float sigma = std::exp(log_std);
       const float e = eps[b * act + i];
-      const float u = row[i] + sigma * e;
+      const float u = std::clamp(row[i], -mean_max, mean_max) + sigma * e;
       // One exp for both tanh(u) and ln(1 - tanh(u)^2) = 2 (ln 2 - |u| - ln(1 + exp(-2|u|))).
       const float t = std::exp(-2.0f * std::fabs(u));
       action[b * act + i] = std::copysign((1.0f - t) / (1.0f + t), u);
@@ -230,11 +233,13 @@ UpdateStats SacAgent::update() {
   auto head_grad = [negative](float h) { return negative ? static_cast<float>(sigmoid(-h)) : 1.0f; };
   const float log_std_lo = static_cast<float>(cfg_.log_std_min),
               log_std_hi = static_cast<float>(cfg_.log_std_max);
+  const float mean_max =
+      cfg_.mean_max > 0.0 ? static_cast<float>(cfg_.mean_max) : std::numeric_limits<float>::infinity();
 
   // 1. Reparameterised action a~ at s (noise drawn first, as before the engine moved: same stream order).
   w.eps_tensor.normal_(0.0, 1.0, gen_);
   const float* out = actor_net_.forward(actor_params_.data(), obs, batch, w.actor);
-  tanh_gaussian_rows(out, w.eps.data(), B, A, log_std_lo, log_std_hi, w.pi_action.data(),
+  tanh_gaussian_rows(out, w.eps.data(), B, A, log_std_lo, log_std_hi, mean_max, w.pi_action.data(),
                      w.pi_log_prob.data(), w.pi_std.data());
 
   // 2. Temperature (eq. 18), before the critic as in SB3: dJ/d ln alpha = -E[ln pi(a~|s) + H_target].
@@ -252,8 +257,8 @@ UpdateStats SacAgent::update() {
   // 3. Critics (eq. 5) against the soft target of the target critics.
   w.eps_next_tensor.normal_(0.0, 1.0, gen_);
   const float* next_out = actor_net_.forward(actor_params_.data(), next_obs, batch, w.actor_next);
-  tanh_gaussian_rows(next_out, w.eps_next.data(), B, A, log_std_lo, log_std_hi, w.next_action.data(),
-                     w.next_log_prob.data(), nullptr);
+  tanh_gaussian_rows(next_out, w.eps_next.data(), B, A, log_std_lo, log_std_hi, mean_max,
+                     w.next_action.data(), w.next_log_prob.data(), nullptr);
   baseline::join_rows(next_obs, w.next_action.data(), B, O, A, w.next_sa.data());
   const auto [tq1, tq2] = w.target.forward(target_params_.data(), w.next_sa.data(), batch);
   const float gamma = static_cast<float>(cfg_.gamma), reward_scale = static_cast<float>(cfg_.reward_scale);
@@ -308,7 +313,7 @@ UpdateStats SacAgent::update() {
       const float a = w.pi_action[k];
       const float da = w.dx1[b * S + O + i] + w.dx2[b * S + O + i];
       const float du = da * (1.0f - a * a) + 2.0f * a_b * a;
-      d[i] = du;
+      d[i] = std::fabs(row[i]) <= mean_max ? du : 0.0f;  // zero where the mean was clamped
       const float raw = row[A + i];
       const bool inside = raw >= log_std_lo && raw <= log_std_hi;
       d[A + i] = inside ? du * w.pi_std[k] * w.eps[k] - a_b : 0.0f;
