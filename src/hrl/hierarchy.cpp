@@ -52,6 +52,13 @@ std::string fmt_key(const char* head, size_t l, const std::string& tail) {
   return s;
 }
 
+std::string dist_bin_name(int k) {  // dist_hist_00 ... dist_hist_17
+  std::string s = "dist_hist_";
+  if (k < 10) s += '0';
+  s += std::to_string(k);
+  return s;
+}
+
 template <class T>
 void append(std::vector<T>& v, std::span<const T> x) {
   v.insert(v.end(), x.begin(), x.end());
@@ -106,6 +113,9 @@ HierarchyAgent::HierarchyAgent(const EnvSpec& env, const goal::GoalTaskSpec& tas
   }
   for (int l = 0; l < top; ++l) thresholds_.emplace_back(task_.subgoal, task_.subgoal_thresholds, cfg_.srd);
   last_learn_.assign(static_cast<size_t>(levels), -1);
+  double unit2 = 0.0;
+  for (double e : task_.subgoal_thresholds) unit2 += e * e;
+  dist_unit_ = unit2 > 0.0 ? std::sqrt(unit2) : 1.0;
   auto make_controller = [&] {
     auto c = std::make_unique<Controller>();
     c->level.resize(static_cast<size_t>(levels));
@@ -313,6 +323,18 @@ void HierarchyAgent::step_levels(Controller& c, std::span<const float> next_obs,
         ++hl_ended_;
         hl_achieved_ += achieved ? 1 : 0;
         hl_steps_ += r.n;
+        double d2 = 0.0;
+        for (size_t i = 0; i < r.goal.size(); ++i) {
+          const double d = static_cast<double>(r.goal[i]) - static_cast<double>(c.f_next[i]);
+          d2 += d * d;
+        }
+        const double dist = std::sqrt(d2);
+        hl_dist_sum_ += dist;
+        const double u = dist / dist_unit_;
+        const int bin = u < std::ldexp(1.0, -8)
+                            ? 0
+                            : std::min(kDistBins - 1, 9 + static_cast<int>(std::floor(std::log2(u))));
+        ++hl_dist_hist_[static_cast<size_t>(bin)];
       }
     }
     r.ep.clear();
@@ -506,9 +528,14 @@ UpdateStats HierarchyAgent::update() {
   if (hl_ended_ > 0) {
     stats.add("subgoal_success", static_cast<double>(hl_achieved_) / static_cast<double>(hl_ended_));
     stats.add("subgoal_steps", static_cast<double>(hl_steps_) / static_cast<double>(hl_ended_));
+    stats.add("subgoal_dist", hl_dist_sum_ / static_cast<double>(hl_ended_));
   }
+  for (int k = 0; k < kDistBins; ++k)
+    stats.add(dist_bin_name(k), static_cast<double>(hl_dist_hist_[static_cast<size_t>(k)]));
   stats.add("hl_actions", static_cast<double>(hl_actions_));
   hl_ended_ = hl_achieved_ = hl_steps_ = 0;
+  hl_dist_sum_ = 0.0;
+  std::fill(hl_dist_hist_.begin(), hl_dist_hist_.end(), 0);
   return stats;
 }
 

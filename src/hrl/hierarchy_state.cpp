@@ -50,6 +50,8 @@ void HierarchyAgent::save(Archive& ar) const {
   ar.put("hrl/hl_ended", hl_ended_);
   ar.put("hrl/hl_achieved", hl_achieved_);
   ar.put("hrl/hl_steps", hl_steps_);
+  ar.put("hrl/hl_dist_sum", hl_dist_sum_);
+  ar.put_vector("hrl/hl_dist_hist", hl_dist_hist_);
   const Controller& c = *train_;
   ar.put("hrl/train/step", c.step);
   put_flag(ar, "hrl/train/over", c.over);
@@ -104,6 +106,8 @@ void HierarchyAgent::load(const Archive& ar) {
   hl_ended_ = ar.get<int64_t>("hrl/hl_ended");
   hl_achieved_ = ar.get<int64_t>("hrl/hl_achieved");
   hl_steps_ = ar.get<int64_t>("hrl/hl_steps");
+  hl_dist_sum_ = ar.get<double>("hrl/hl_dist_sum");
+  ar.get_into<int64_t>("hrl/hl_dist_hist", hl_dist_hist_);
   Controller& c = *train_;
   c.step = ar.get<int64_t>("hrl/train/step");
   c.over = get_flag(ar, "hrl/train/over");

@@ -221,8 +221,21 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
       fail(source,
            "unknown field budget." + k + " (known: steps, eval_every, eval_episodes, learning_starts)");
   }
-  const int64_t base_steps =
-      positive_int(scalar(budget["steps"], source, "budget.steps"), source, "budget.steps");
+  // steps: one base value, or a map algo -> base value (every algo of the plan named).
+  std::map<std::string, int64_t> steps_by_algo;
+  int64_t base_steps_all = 0;
+  if (budget["steps"].IsMap()) {
+    for (const auto& kv : budget["steps"])
+      steps_by_algo[kv.first.Scalar()] = positive_int(scalar(kv.second, source, "budget.steps"), source,
+                                                      "budget.steps." + kv.first.Scalar());
+    for (const auto& a : algos)
+      if (!steps_by_algo.count(a)) fail(source, "budget.steps names no value for algo " + a);
+  } else {
+    base_steps_all = positive_int(scalar(budget["steps"], source, "budget.steps"), source, "budget.steps");
+  }
+  auto base_steps_for = [&](const std::string& algo) {
+    return steps_by_algo.empty() ? base_steps_all : steps_by_algo.at(algo);
+  };
   const int64_t base_eval =
       positive_int(scalar(budget["eval_every"], source, "budget.eval_every"), source, "budget.eval_every");
   const int64_t eval_episodes =
@@ -252,11 +265,17 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
       preset_all = scalar(root["preset"], source, "preset");
     }
   }
-  auto preset_for = [&](const std::string& algo) {
-    if (!preset_by_algo.empty()) return preset_by_algo.count(algo) ? preset_by_algo.at(algo) : std::string();
+  // "{algo}" and "{env}" (the env name in lower case: hac/drawbridge) are replaced in a preset name.
+  auto preset_for = [&](const std::string& algo, const std::string& env) {
     std::string p = preset_all;
-    for (auto pos = p.find("{algo}"); pos != std::string::npos; pos = p.find("{algo}"))
-      p.replace(pos, 6, algo);
+    if (!preset_by_algo.empty()) p = preset_by_algo.count(algo) ? preset_by_algo.at(algo) : std::string();
+    std::string env_lower = env;
+    std::transform(env_lower.begin(), env_lower.end(), env_lower.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    for (const auto& [tag, value] :
+         {std::pair<std::string, std::string>{"{algo}", algo}, {"{env}", env_lower}})
+      for (auto pos = p.find(tag); pos != std::string::npos; pos = p.find(tag))
+        p.replace(pos, tag.size(), value);
     return p;
   };
   const auto common = set_map(root["set"], source, "set");
@@ -355,8 +374,8 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
             c.time_divisor = d;
             c.seed = seed;
             c.variant = var.name;
-            c.preset = preset_for(algo);
-            c.steps = scaled(base_steps * d, scale);
+            c.preset = preset_for(algo, env);
+            c.steps = scaled(base_steps_for(algo) * d, scale);
             c.eval_every = scaled(base_eval * d, scale);
             c.eval_episodes = eval_episodes;
             const int64_t base_ls = ls_by_algo.count(algo) ? ls_by_algo.at(algo) : ls_all;

@@ -144,6 +144,22 @@ expect 2 "env.goal_view = tree is not allowed: must be one of flat, hierarchy" -
   [ -s "$T/hview.png" ] && echo "ok: env.goal_view=hierarchy trains and renders on Drawbridge" ||
   { echo "FAIL: env.goal_view=hierarchy on Drawbridge"; fail=1; }
 
+# The hierarchies: --algo hac/hits set env.goal_view = hierarchy; a task preset refuses other tasks; HiTS is
+# 2 levels; a short HAC run with ASRD trains, reports the SRD and renders its live subgoal.
+expect 2 "preset 'hac/drawbridge' is for the task Drawbridge, not Platforms" -- \
+  "$FINERL" train --algo hac --env Platforms --preset hac/drawbridge --out "$T/a"
+expect 2 "hits.levels = 3 is out of range: HiTS is defined for 2 levels" -- \
+  "$FINERL" train --algo hits --env Drawbridge --set hits.levels=3 --out "$T/a"
+expect 2 "srd.q = 1.5 is out of range" -- "$FINERL" train --algo hac --env Drawbridge --set srd.q=1.5 --out "$T/a"
+expect 2 "needs a goal task" -- "$FINERL" train --algo hac --env Pendulum --out "$T/a"
+"$FINERL" train --algo hac --env Drawbridge --preset hac/drawbridge --steps 3000 --set srd.mode=asrd \
+  --set srd.q=0.1 --set srd.window=5 --set train.eval_every_episodes=1 --set train.eval_episodes=1 \
+  --threads 1 --out "$T/hac" $Q 2>/dev/null && grep -q "srd_l0_ship_pos" "$T/hac/metrics.csv" &&
+  [ "$(wc -l < "$T/hac/metrics.csv")" -ge 5 ] &&
+  "$FINERL" render --run "$T/hac" --frame "$T/hac.png" --width 64 --height 32 >/dev/null 2>&1 &&
+  [ -s "$T/hac.png" ] && echo "ok: hac with ASRD trains, tests every episode and renders on Drawbridge" ||
+  { echo "FAIL: hac on Drawbridge"; cat "$T/hac/log.txt"; fail=1; }
+
 # A diverging run stops at once: exit 1, the step and the losses in the message, status.json says failed.
 expect 1 "training diverged at env step" -- "$FINERL" train --algo sac --env Pendulum --steps 3000 --threads 1 \
   --set sac.actor_lr=1e6 --out "$T/nan" $Q

@@ -312,3 +312,35 @@ TEST(Plan, ShippedPlansHaveThePapersBudgets) {
 
 }  // namespace
 }  // namespace finerl
+
+namespace finerl {
+namespace {
+
+TEST(Plan, StepsPerAlgoAndPresetPerEnv) {
+  const Plan p = parse_plan(R"(
+name: h
+algos: [hac, hits]
+envs: [Drawbridge, PendulumHAC]
+seeds: 1
+budget: {steps: {hac: 5e5, hits: 8e5}, eval_every: 1e5}
+preset: "{algo}/{env}"
+)",
+                            "h.yaml");
+  ASSERT_EQ(p.cells.size(), 4u);
+  for (const auto& c : p.cells) {
+    EXPECT_EQ(c.steps, c.algo == "hac" ? 500000 : 800000) << c.name;
+    EXPECT_EQ(c.preset, c.algo + "/" + (c.env == "Drawbridge" ? "drawbridge" : "pendulumhac")) << c.name;
+  }
+  try {
+    parse_plan("name: h\nalgos: [hac, hits]\nenvs: [Drawbridge]\nseeds: 1\nbudget: {steps: {hac: 5e5}, "
+               "eval_every: 1e5}\n",
+               "h.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("budget.steps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hits"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace finerl

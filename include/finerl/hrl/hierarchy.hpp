@@ -118,6 +118,13 @@ class HierarchyAgent final : public Agent {
   int64_t hl_actions_ = 0;           // ended level-0 (sub)episodes of training, in all
   // Since the last reported update: ended level-0 (sub)episodes, how many reached their subgoal, their steps.
   int64_t hl_ended_ = 0, hl_achieved_ = 0, hl_steps_ = 0;
+  double hl_dist_sum_ = 0.0;  // sum of ||g - f(s_end)||_2 over those
+  // ... and their histogram in units of ||eps_task||_2 (the task's default SRD): bin 0 = [0, 2^-8), bin k =
+  // [2^(k-9), 2^(k-8)) for k = 1..16, bin 17 = [2^8, inf). Reported per training episode (dist_hist_<k>), so
+  // `finerl report` recovers the counts of any part of training (the ASRD paper's Fig. 5).
+  static constexpr int kDistBins = 18;
+  std::vector<int64_t> hl_dist_hist_ = std::vector<int64_t>(kDistBins, 0);
+  double dist_unit_ = 1.0;
   std::vector<float> row_obs_, row_next_, row_action_;  // scratch rows for replay pushes
   std::vector<int> hindsight_idx_;                      // scratch: indices of hindsight goals
 };

@@ -11,14 +11,15 @@
 //   budget:                                # base (d = 1) values; a cell at divisor d gets value * d
 //                                          # (train.steps / eval_every / learning_starts are env steps of the
 //                                          run)
-//     steps: 3e6
+//     steps: 3e6                          # or a map algo -> value: {hac: 5e5, hits: 8e5}
 //     eval_every: 30000
 //     eval_episodes: 5                     # not multiplied by d
 //     learning_starts: 1e4                 # optional, or {acer: 1e3, sac: 1e4}; train.learning_starts =
 //     value * d
 //                                          # (unset: the agent's/preset's own value, which --scale cannot
 //                                          shrink)
-//   preset: "{algo}/tnnls"                 # optional --preset ({algo} replaced), or a map {acer: acer/tnnls}
+//   preset: "{algo}/tnnls"                 # optional --preset ({algo} replaced, and {env} by the env name in
+//                                          # lower case: "{algo}/{env}"), or a map {acer: acer/tnnls}
 //   set: {train.foo: 1}                    # --set for every cell (base values; the trainer/agents scale
 //   them) overrides:                             # conditional --set; `when` fields: algo, env, d, variant
 //   (value|list)

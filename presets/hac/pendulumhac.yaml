@@ -1,4 +1,4 @@
-name: pendulum
+name: pendulumhac
 algo: hac
 env: PendulumHAC
 description: "HAC on PendulumHAC as configured for the HiTS and ASRD papers (graph_rl settings; 300000 steps, test every 5 episodes x 20)"
