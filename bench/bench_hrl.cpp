@@ -79,7 +79,7 @@ BENCHMARK(BM_LevelUpdate)
     ->MinTime(1.0);
 
 // A whole run's inner loop (act, env step, observe, learning after every episode) for `steps` env steps with
-// the task preset; reports env steps/s.
+// the task preset (`task`: the preset's name, which make_env accepts too); reports env steps/s.
 void BM_HierarchyRun(benchmark::State& st, const std::string& algo, const std::string& task) {
   const int64_t steps = 20000;
   Config c = preset_config(algo + "/" + task, task, 1);
@@ -112,10 +112,10 @@ void BM_HierarchyRun(benchmark::State& st, const std::string& algo, const std::s
     st.counters["env_steps_per_s"] = static_cast<double>(t) / s;
   }
 }
-BENCHMARK_CAPTURE(BM_HierarchyRun, hac_drawbridge, std::string("hac"), std::string("Drawbridge"))
+BENCHMARK_CAPTURE(BM_HierarchyRun, hac_drawbridge, std::string("hac"), std::string("drawbridge"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_HierarchyRun, hits_drawbridge, std::string("hits"), std::string("Drawbridge"))
+BENCHMARK_CAPTURE(BM_HierarchyRun, hits_drawbridge, std::string("hits"), std::string("drawbridge"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
