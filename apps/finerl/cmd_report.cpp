@@ -1,4 +1,6 @@
-// finerl report --runs DIR... --out REPORT_DIR: curves (PNG), final/AULC tables (Markdown, CSV), report.md.
+// finerl report --runs DIR... --out REPORT_DIR: curves (PNG), final/AULC tables (Markdown, CSV), report.md;
+// for goal tasks also success-rate tables and curves, SRD curves and subgoal-distance histograms
+// (docs/report.md, "Goal tasks").
 #include <cstdio>
 #include <memory>
 
@@ -46,7 +48,8 @@ int run(const ReportArgs& a) {
 }
 
 const CommandRegistrar reg{
-    {"report", "Learning curves (PNG) and final/AULC tables (Markdown, CSV) of runs", 50, [](CLI::App& sub) {
+    {"report", "Learning curves (PNG) and final/AULC/success tables (Markdown, CSV) of runs", 50,
+     [](CLI::App& sub) {
        auto a = std::make_shared<ReportArgs>();
        sub.add_option("--runs", a->runs, "Run folders or folders containing them")
            ->required()

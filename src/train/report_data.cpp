@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -81,6 +82,73 @@ std::vector<double> RunData::column(const std::string& name) const {
   return out;
 }
 
+bool RunData::has_values(const std::string& name) const {
+  for (double v : column(name))
+    if (std::isfinite(v)) return true;
+  return false;
+}
+
+double final_success(const RunData& run) {
+  const auto steps = run.column("env_step"), success = run.column("eval_success_rate");
+  double sum = 0.0, last = kNaN;
+  int n = 0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (!std::isfinite(steps[i]) || !std::isfinite(success[i])) continue;
+    last = success[i];
+    if (10.0 * steps[i] >= 9.0 * run.total_steps) sum += success[i], ++n;  // exact for integer steps
+  }
+  return n > 0 ? sum / n : last;
+}
+
+std::string dist_bin_column(int k) {
+  std::string s = "dist_hist_";
+  if (k < 10) s += '0';
+  s += std::to_string(k);
+  return s;
+}
+
+std::string dist_bin_label(int k) {
+  auto pow2 = [](int e) {
+    std::string s = "2^";
+    s += std::to_string(e);
+    return s;
+  };
+  std::string s = "[";
+  s += k == 0 ? std::string("0") : pow2(k - 9);
+  s += ", ";
+  s += k == kDistBins - 1 ? std::string("inf") : pow2(k - 8);
+  s += ")";
+  return s;
+}
+
+int training_third(double env_step, double total_steps) {
+  if (3.0 * env_step <= total_steps) return 0;
+  return 3.0 * env_step <= 2.0 * total_steps ? 1 : 2;
+}
+
+std::array<DistCounts, 3> dist_histogram(const RunData& run, double total_steps) {
+  std::array<DistCounts, 3> out{};
+  std::vector<std::vector<double>> bins;
+  for (int k = 0; k < kDistBins; ++k) {
+    bins.push_back(run.column(dist_bin_column(k)));
+    if (std::find(run.columns.begin(), run.columns.end(), dist_bin_column(k)) == run.columns.end())
+      return out;
+  }
+  const auto steps = run.column("env_step"), episodes = run.column("episodes");
+  double prev = 0.0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (!std::isfinite(episodes[i])) continue;
+    const double n_episodes = episodes[i] - prev;  // the rows average over these training episodes
+    prev = episodes[i];
+    bool complete = std::isfinite(steps[i]);
+    for (const auto& b : bins) complete = complete && std::isfinite(b[i]);
+    if (!complete) continue;  // rows before any training: NaN
+    auto& third = out[static_cast<size_t>(training_third(steps[i], total_steps))];
+    for (size_t k = 0; k < bins.size(); ++k) third[k] += bins[k][i] * n_episodes;
+  }
+  return out;
+}
+
 RunData load_run(const std::string& dir) {
   RunData r;
   r.dir = dir;
@@ -114,13 +182,25 @@ RunData load_run(const std::string& dir) {
     for (const auto& c : cells) row.push_back(to_double(c));
     r.rows.push_back(std::move(row));
   }
+  double status_total = kNaN;
   std::ifstream st(fs::path(dir) / "status.json");
   if (st) {
     try {
-      r.state = nlohmann::json::parse(st).value("state", "");
+      const auto j = nlohmann::json::parse(st);
+      r.state = j.value("state", "");
+      if (j.contains("total_steps") && j["total_steps"].is_number())
+        status_total = j["total_steps"].get<double>();
     } catch (const nlohmann::json::exception&) {
       r.state.clear();
     }
+  }
+  const auto steps_it = r.config.find("train.steps");
+  r.total_steps = steps_it != r.config.end() ? to_double(steps_it->second) : kNaN;
+  if (!(r.total_steps > 0)) r.total_steps = status_total;
+  if (!(r.total_steps > 0)) {
+    r.total_steps = 0.0;
+    for (double s : r.column("env_step"))
+      if (std::isfinite(s)) r.total_steps = std::max(r.total_steps, s);
   }
   return r;
 }
@@ -289,8 +369,10 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
       g.delta = most_common_interval(step_lists);
       const size_t n_points = g.delta > 0 ? static_cast<size_t>(std::ceil(last / g.delta - 1e-9)) + 1 : 1;
       for (size_t k = 0; k < n_points; ++k) g.steps.push_back(static_cast<double>(k) * g.delta);
-      std::vector<std::vector<double>> curves;
-      std::vector<double> finals, aulcs, smooth, hf, success;
+      std::vector<std::vector<double>> curves, success_curves;
+      std::vector<double> finals, aulcs, smooth, hf, success, success_aulcs;
+      std::set<std::string> srd_columns;
+      bool any_success = false;
       for (const auto* r : rs) {
         const auto steps = r->column("env_step");
         curves.push_back(resample(steps, r->column("eval_return_mean"), g.delta, n_points));
@@ -298,21 +380,53 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
         finals.push_back(curves.back().back());
         smooth.push_back(resample(steps, r->column("action_smoothness"), g.delta, n_points).back());
         hf.push_back(resample(steps, r->column("action_hf_share"), g.delta, n_points).back());
-        success.push_back(resample(steps, r->column("eval_success_rate"), g.delta, n_points).back());
+        success.push_back(final_success(*r));
+        success_curves.push_back(resample(steps, r->column("eval_success_rate"), g.delta, n_points));
+        success_aulcs.push_back(aulc(success_curves.back()));
+        any_success = any_success || std::isfinite(success.back());
+        for (const auto& c : r->columns)
+          if (c.rfind("srd_l", 0) == 0 && c.size() > 5 && std::isdigit(static_cast<unsigned char>(c[5])) &&
+              r->has_values(c))
+            srd_columns.insert(c);  // srd_l<level>_<key>
       }
-      for (size_t k = 0; k < n_points; ++k) {
-        std::vector<double> at;
-        for (const auto& c : curves) at.push_back(c[k]);
-        const Stat s = stat_of(at);
-        g.curve_mean.push_back(s.mean);
-        g.curve_std.push_back(s.std);
-        g.curve_n.push_back(s.n);
-      }
+      // Mean, std and count over the runs at each grid point.
+      auto band = [n_points](const std::vector<std::vector<double>>& cs, std::vector<double>& mean,
+                             std::vector<double>& sd, std::vector<int>& n) {
+        for (size_t k = 0; k < n_points; ++k) {
+          std::vector<double> at;
+          for (const auto& c : cs) at.push_back(c[k]);
+          const Stat s = stat_of(at);
+          mean.push_back(s.mean);
+          sd.push_back(s.std);
+          n.push_back(s.n);
+        }
+      };
+      band(curves, g.curve_mean, g.curve_std, g.curve_n);
       g.final_return = stat_of(finals);
       g.aulc = stat_of(aulcs);
       g.smoothness = stat_of(smooth);
       g.hf_share = stat_of(hf);
       g.success = stat_of(success);
+      g.success_aulc = stat_of(success_aulcs);
+      if (any_success) band(success_curves, g.success_mean, g.success_std, g.success_n);
+      for (const auto& c : srd_columns) {
+        std::vector<std::vector<double>> cs;
+        for (const auto* r : rs)
+          cs.push_back(resample(r->column("env_step"), r->column(c), g.delta, n_points));
+        auto& curve = g.srd[c];
+        band(cs, curve.mean, curve.std, curve.n);
+      }
+      for (const auto* r : rs) {
+        g.dist_total_steps = std::max(g.dist_total_steps, r->total_steps);
+        g.has_dist = g.has_dist || r->has_values(dist_bin_column(0));
+      }
+      if (g.has_dist) {
+        for (const auto* r : rs) {
+          const auto h = dist_histogram(*r, g.dist_total_steps);  // thirds of the group's training length
+          for (size_t t = 0; t < 3; ++t)
+            for (size_t k = 0; k < static_cast<size_t>(kDistBins); ++k) g.dist[t][k] += h[t][k];
+        }
+      }
       out.push_back(std::move(g));
     }
   }

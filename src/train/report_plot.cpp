@@ -1,7 +1,10 @@
 // The matplotlib script of `finerl report`, embedded so that an installed finerl needs no data files. It
 // reads curves.json (written by report_write.cpp) and draws, per task, mean +- 1 std learning curves against
 // env steps and against physical seconds; per env with several time divisors, one figure over physical
-// seconds. Each figure has one legend, below its axes.
+// seconds. Goal tasks, where curves.json has them: per env the success rate and the level-0 subgoal
+// reachability thresholds (SRD) over env steps, per group the histogram of the HL actions' distances per
+// third of training (Fig. 5 of "Subgoal Reachability in Goal Conditioned Hierarchical Reinforcement
+// Learning"). Each figure has one legend, below its axes.
 #include "finerl/train/report.hpp"
 
 namespace finerl {
@@ -27,7 +30,7 @@ def arr(xs):
 def wrap(label, width=60):
     return "\n".join(textwrap.wrap(label, width)) or label
 
-def draw(ax, groups, xkey, xlabel, xscale=1.0):
+def draw(ax, groups, xkey, xlabel, xscale=1.0, ylabel="evaluation return"):
     drawn = False
     for i, g in enumerate(groups):
         x = arr(g[xkey]) / xscale
@@ -42,7 +45,7 @@ def draw(ax, groups, xkey, xlabel, xscale=1.0):
         ax.fill_between(x[ok], (m - sd)[ok], (m + sd)[ok], color=color, alpha=0.2, lw=0)
         drawn = True
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("evaluation return")
+    ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
     if not drawn:
         ax.text(0.5, 0.5, "no data", ha="center", va="center", transform=ax.transAxes)
@@ -86,6 +89,49 @@ def steps_scale(groups):
     top = max([max([v for v in g["steps"] if v is not None] or [0]) for g in groups] or [0])
     return (1e6, "env steps [millions]") if top >= 2e5 else ((1e3, "env steps [thousands]") if top >= 2e3 else (1.0, "env steps"))
 
+def draw_over_steps(e, base, layout, ylabel, log_if_wide=False, ylim=None):
+    """Success rate or SRD of one env: mean +- 1 std over seeds against env steps."""
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=DPI)
+    sc, lab = steps_scale(e["groups"])
+    draw(ax, e["groups"], "steps", lab, sc, ylabel=ylabel)
+    if log_if_wide:
+        vals = np.concatenate([arr(g["mean"]) for g in e["groups"]] or [np.array([])])
+        vals = vals[np.isfinite(vals)]
+        if vals.size and vals.min() > 0 and vals.max() / vals.min() >= 100:
+            ax.set_yscale("log")
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_title(e["title"])
+    finish(fig, [ax], base, e["file"], layout)
+
+def draw_dist(h, base, layout):
+    """Fig. 5 of the ASRD paper: per third of training, how many HL actions ended at a distance
+    ||g - f(s_end)|| / ||eps_task|| in each bin. Bin k spans [k - 9, k - 8] on the log2 axis; the first
+    bin (from 0) and the last (to infinity) are drawn one unit wide, the axis labels say where they end."""
+    fig, ax = plt.subplots(figsize=(9, 4), dpi=DPI)
+    nb, lo = len(h["bins"]), -(len(h["bins"]) // 2)
+    thirds = h["thirds"]
+    w = 0.9 / max(1, len(thirds))
+    total = 0.0
+    for i, t in enumerate(thirds):
+        c = arr(t["counts"])
+        c = np.where(np.isfinite(c), c, 0.0)
+        total += c.sum()
+        x = lo + np.arange(nb) + 0.05 + w * (i + 0.5)
+        ax.bar(x, c, width=w, color="C%d" % i, label="%s (%.0f HL actions)" % (t["label"], c.sum()))
+    ax.axvline(0.0, color="0.3", ls="--", lw=1, label="distance = ‖ε_task‖")
+    edges = np.arange(lo, lo + nb + 1)
+    ax.set_xticks(edges)
+    ax.set_xticklabels(["0"] + ["$2^{%d}$" % e for e in edges[1:-1]] + ["∞"], fontsize=8)
+    ax.set_xlim(lo, lo + nb)
+    ax.set_xlabel("‖g − f(s_end)‖ / ‖ε_task‖  (log2 axis, bins between the labelled edges)")
+    ax.set_ylabel("HL actions (sum over seeds)")
+    ax.grid(True, axis="y", alpha=0.3)
+    if total <= 0:
+        ax.text(0.5, 0.5, "no data", ha="center", va="center", transform=ax.transAxes)
+    ax.set_title(h["title"])
+    finish(fig, [ax], base, h["file"], layout)
+
 def main(path, layout_path=None):
     base = os.path.dirname(os.path.abspath(path))
     with open(path) as f:
@@ -104,6 +150,12 @@ def main(path, layout_path=None):
         draw(ax, e["groups"], "seconds", "physical time [s]")
         ax.set_title(e["title"])
         finish(fig, [ax], base, e["file"], layout)
+    for e in data.get("success", []):
+        draw_over_steps(e, base, layout, "evaluation success rate", ylim=(-0.03, 1.03))
+    for e in data.get("srd", []):
+        draw_over_steps(e, base, layout, "SRD threshold ε (level 0)", log_if_wide=True)
+    for h in data.get("dist", []):
+        draw_dist(h, base, layout)
     if layout_path:
         with open(layout_path, "w") as f:
             json.dump(layout, f, indent=1)

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -182,11 +183,13 @@ std::string task_md(const std::vector<const GroupResult*>& gs) {
   return md;
 }
 
-std::string results_csv(const std::vector<GroupResult>& gs) {
+std::string results_csv(const std::vector<GroupResult>& gs, bool with_success) {
   std::string csv =
       "env,time_divisor,algo,variant,runs,finished,final_step,final_mean,final_std,final_n,aulc_mean,aulc_"
       "std,"
-      "smoothness_mean,smoothness_std,hf_share_mean,hf_share_std,success_mean,success_std,config_diff\n";
+      "smoothness_mean,smoothness_std,hf_share_mean,hf_share_std,success_mean,success_std,";
+  if (with_success) csv += "success_n,success_aulc_mean,success_aulc_std,success_aulc_n,";
+  csv += "config_diff\n";
   for (const auto& g : gs) {
     csv += g.env + "," + std::to_string(g.time_divisor) + "," + g.algo + "," + csv_text(g.variant) + "," +
            std::to_string(g.run_dirs.size()) + "," + std::to_string(g.finished) + "," +
@@ -194,7 +197,14 @@ std::string results_csv(const std::vector<GroupResult>& gs) {
            csv_num(g.final_return.std) + "," + std::to_string(g.final_return.n) + "," + csv_num(g.aulc.mean) +
            "," + csv_num(g.aulc.std) + "," + csv_num(g.smoothness.mean) + "," + csv_num(g.smoothness.std) +
            "," + csv_num(g.hf_share.mean) + "," + csv_num(g.hf_share.std) + "," + csv_num(g.success.mean) +
-           "," + csv_num(g.success.std) + "," + csv_text(g.config_diff) + "\n";
+           "," + csv_num(g.success.std) + ",";
+    if (with_success)
+      for (const std::string& v : {std::to_string(g.success.n), csv_num(g.success_aulc.mean),
+                                   csv_num(g.success_aulc.std), std::to_string(g.success_aulc.n)}) {
+        csv += v;
+        csv += ',';
+      }
+    csv += csv_text(g.config_diff) + "\n";
   }
   return csv;
 }
@@ -216,6 +226,56 @@ nlohmann::json curve_json(const GroupResult& g, const std::string& label) {
   j["std"] = nums(g.curve_std);
   j["n"] = g.curve_n;
   return j;
+}
+
+nlohmann::json nums_json(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  return a;
+}
+
+// One mean +- std line over env steps (the success-rate and SRD figures).
+nlohmann::json band_json(const GroupResult& g, const std::string& label, const std::vector<double>& mean,
+                         const std::vector<double>& sd, const std::vector<int>& n) {
+  nlohmann::json j;
+  j["label"] = label;
+  j["runs"] = g.run_dirs.size();
+  j["steps"] = nums_json(g.steps);
+  j["mean"] = nums_json(mean);
+  j["std"] = nums_json(sd);
+  j["n"] = n;
+  return j;
+}
+
+bool has_success(const GroupResult& g) {
+  return !g.success_n.empty();
+}
+
+// "srd_l0_ship_pos" -> "ship_pos"; other levels keep theirs: "srd_l1_ship_pos" -> "l1_ship_pos".
+std::string srd_key(const std::string& column) {
+  if (column.rfind("srd_l0_", 0) == 0) return column.substr(7);
+  return column.substr(4);
+}
+
+// 33333.3 -> "33.3k": step counts in figure legends.
+std::string fmt_steps(double v) {
+  if (std::abs(v) >= 1e6) return fmt_num(v / 1e6, "%.3g") + "M";
+  if (std::abs(v) >= 1e3) return fmt_num(v / 1e3, "%.3g") + "k";
+  return fmt_num(v, "%.3g");
+}
+
+// A file-name part from a group label: letters, digits, '.', '-' kept, runs of anything else -> '_'.
+std::string file_slug(const std::string& label) {
+  std::string out;
+  for (char c : label) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-';
+    if (keep)
+      out += c;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? std::string("group") : out;
 }
 
 // Legend labels of one figure: what tells its groups apart. When all groups share one algorithm, the
@@ -323,7 +383,29 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   write_file(out / "tables" / "aulc.md", matrix_md(groups, tasks, labels, aulc_m));
   write_file(out / "tables" / "final.csv", matrix_csv(groups, tasks, labels, final_m));
   write_file(out / "tables" / "aulc.csv", matrix_csv(groups, tasks, labels, aulc_m));
-  write_file(out / "results.csv", results_csv(groups));
+  // Goal tasks (the ASRD paper's Table 1): final success and success AULC, only when some run has a success
+  // rate (docs/report.md, "Goal tasks").
+  const bool any_success = std::any_of(groups.begin(), groups.end(), has_success);
+  const Metric& success_m = metrics()[4];
+  const Metric success_aulc_m{"Success AULC", [](const GroupResult& g) { return g.success_aulc; }, "%.2f",
+                              true};
+  // Their tables: the tasks and algorithms with a success rate only.
+  std::vector<std::string> success_tasks, success_labels;
+  std::set<std::string> with_success_t, with_success_l;
+  for (const auto& g : groups)
+    if (has_success(g)) with_success_t.insert(g.task()), with_success_l.insert(g.label());
+  for (const auto& t : tasks)
+    if (with_success_t.count(t)) success_tasks.push_back(t);
+  success_labels.assign(with_success_l.begin(), with_success_l.end());
+  if (any_success) {
+    write_file(out / "tables" / "success.md", matrix_md(groups, success_tasks, success_labels, success_m));
+    write_file(out / "tables" / "success_aulc.md",
+               matrix_md(groups, success_tasks, success_labels, success_aulc_m));
+    write_file(out / "tables" / "success.csv", matrix_csv(groups, success_tasks, success_labels, success_m));
+    write_file(out / "tables" / "success_aulc.csv",
+               matrix_csv(groups, success_tasks, success_labels, success_aulc_m));
+  }
+  write_file(out / "results.csv", results_csv(groups, any_success));
   for (const auto& [t, gs] : by_task) write_file(out / "tables" / (t + ".md"), task_md(gs));
 
   // Curves: one figure per task, one per env with several divisors (physical time axis).
@@ -356,12 +438,85 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
     cj["envs"].push_back(ej);
     env_figs.push_back(env);
   }
+  // Goal tasks, where the columns exist: per env the success rate and the level-0 SRD per key over env
+  // steps; per group the HL-action distance histogram per third of training (the ASRD paper's Fig. 5).
+  // These keys are absent from curves.json otherwise.
+  std::map<std::string, std::vector<std::string>> goal_figs_of_env;  // env -> figure files
+  std::map<const GroupResult*, std::string> dist_fig_of;
+  for (const auto& [env, ds] : divisors_of_env) {
+    std::vector<const GroupResult*> gs;
+    for (const auto& g : groups)
+      if (g.env == env) gs.push_back(&g);
+    const FigureLabels fl = figure_labels(gs, /*with_d=*/ds.size() > 1);
+    nlohmann::json sj, rj;
+    sj["groups"] = nlohmann::json::array();
+    rj["groups"] = nlohmann::json::array();
+    for (size_t i = 0; i < gs.size(); ++i) {
+      const GroupResult& g = *gs[i];
+      if (has_success(g))
+        sj["groups"].push_back(band_json(g, fl.labels[i], g.success_mean, g.success_std, g.success_n));
+      for (const auto& [column, c] : g.srd) {
+        std::string l = fl.labels[i];
+        l += ": ";
+        l += srd_key(column);
+        rj["groups"].push_back(band_json(g, l, c.mean, c.std, c.n));
+      }
+    }
+    if (!sj["groups"].empty()) {
+      sj["title"] = env + fl.common + ": evaluation success rate (mean ± 1 std over seeds)";
+      sj["file"] = "curves/" + env + "-success.png";
+      goal_figs_of_env[env].push_back(sj["file"].get<std::string>());
+      cj["success"].push_back(sj);
+    }
+    if (!rj["groups"].empty()) {
+      rj["title"] = env + fl.common + ": subgoal reachability threshold ε of level 0 (mean ± 1 std)";
+      rj["file"] = "curves/" + env + "-srd.png";
+      goal_figs_of_env[env].push_back(rj["file"].get<std::string>());
+      cj["srd"].push_back(rj);
+    }
+  }
+  std::set<std::string> dist_files;
+  for (const auto& g : groups) {
+    if (!g.has_dist) continue;
+    std::string file = "curves/" + g.task() + "-dist-" + file_slug(g.label());
+    const std::string stem = file;
+    for (int i = 2; dist_files.count(file + ".png"); ++i) {
+      file = stem;
+      file += '-';
+      file += std::to_string(i);
+    }
+    file += ".png";
+    dist_files.insert(file);
+    dist_fig_of[&g] = file;
+    nlohmann::json dj;
+    dj["title"] = g.task() + ", " + g.label() + ": ‖g − f(s_end)‖ / ‖ε_task‖ of the HL actions (" +
+                  std::to_string(g.run_dirs.size()) + (g.run_dirs.size() == 1 ? " run)" : " runs)");
+    dj["file"] = file;
+    dj["bins"] = nlohmann::json::array();
+    for (int k = 0; k < kDistBins; ++k) dj["bins"].push_back(dist_bin_label(k));
+    dj["thirds"] = nlohmann::json::array();
+    const double T = g.dist_total_steps;
+    for (size_t t = 0; t < 3; ++t) {
+      nlohmann::json th;
+      std::string range = "env steps ";
+      range += fmt_steps(T * static_cast<double>(t) / 3.0);
+      range += "–";
+      range += fmt_steps(T * static_cast<double>(t + 1) / 3.0);
+      th["label"] = range;
+      th["counts"] = nums_json(std::vector<double>(g.dist[t].begin(), g.dist[t].end()));
+      dj["thirds"].push_back(th);
+    }
+    cj["dist"].push_back(dj);
+  }
   write_file(out / "curves.json", cj.dump(1) + "\n");
   write_file(out / "plot.py", report_plot_script());
 
   ReportFiles files;
   if (opt.plots && !groups.empty()) {
     for (const auto& t : tasks) fs::remove(out / "curves" / (t + ".png"), ec);
+    for (const auto& [env, files_of] : goal_figs_of_env)
+      for (const auto& f : files_of) fs::remove(out / f, ec);
+    for (const auto& [g, f] : dist_fig_of) fs::remove(out / f, ec);
     const std::string py = python_interpreter(opt.python);
     const std::string cmd = shell_quote(py) + " " + shell_quote((out / "plot.py").string()) + " " +
                             shell_quote((out / "curves.json").string()) + " > " +
@@ -377,6 +532,11 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
     if (fs::exists(out / "curves" / (t + ".png"))) files.pngs.push_back("curves/" + t + ".png");
   for (const auto& e : env_figs)
     if (fs::exists(out / "curves" / (e + "-all-d.png"))) files.pngs.push_back("curves/" + e + "-all-d.png");
+  for (const auto& [env, files_of] : goal_figs_of_env)
+    for (const auto& f : files_of)
+      if (fs::exists(out / f)) files.pngs.push_back(f);
+  for (const auto& g : groups)
+    if (dist_fig_of.count(&g) && fs::exists(out / dist_fig_of[&g])) files.pngs.push_back(dist_fig_of[&g]);
 
   // report.md
   std::string md = "# " + opt.title + "\n\n";
@@ -391,16 +551,40 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
         "tools/visualise.py). "
         "Smoothness columns: mean ‖a_t − a_{t−1}‖² and share of action spectral energy above the cutoff "
         "frequency, at the final evaluation. Format: docs/report.md.\n\n";
+  if (any_success)
+    md +=
+        "Goal tasks: Success rate = the mean evaluation success rate over the evaluations in the last 10 % "
+        "of training steps (its last evaluation for a run with none there), as Table 1 of the ASRD paper "
+        "(\"Subgoal Reachability in Goal Conditioned Hierarchical Reinforcement Learning\"); success AULC = "
+        "the AULC of the success-rate curve.\n\n";
   if (!files.plot_error.empty()) md += "> Figures missing: " + files.plot_error + "\n\n";
   md +=
       "Files: [results.csv](results.csv) (every group, every statistic), [final.csv](tables/final.csv), "
       "[aulc.csv](tables/aulc.csv), [curves.json](curves.json) + [plot.py](plot.py) (the figures' data and "
-      "script).\n\n";
+      "script)";
+  if (any_success) md += ", [success.csv](tables/success.csv), [success_aulc.csv](tables/success_aulc.csv)";
+  md += ".\n\n";
   md += "## Final return\n\n" + matrix_md(groups, tasks, labels, final_m) + "\n";
   md += "## AULC (mean return over training)\n\n" + matrix_md(groups, tasks, labels, aulc_m) + "\n";
+  if (any_success) {
+    md += "## Success rate (last 10 % of training steps)\n\n" +
+          matrix_md(groups, success_tasks, success_labels, success_m) + "\n";
+    md += "## Success AULC (mean success rate over training)\n\n" +
+          matrix_md(groups, success_tasks, success_labels, success_aulc_m) + "\n";
+  }
   for (const auto& e : env_figs)
     if (fs::exists(out / "curves" / (e + "-all-d.png")))
       md += "## " + e + " over physical time\n\n![" + e + "](curves/" + e + "-all-d.png)\n\n";
+  for (const auto& [env, files_of] : goal_figs_of_env) {
+    std::string figs;
+    for (const auto& f : files_of)
+      if (fs::exists(out / f)) {
+        figs += "![" + env;
+        figs += f.ends_with("-srd.png") ? " SRD" : " success rate";
+        figs += "](" + f + ")\n\n";
+      }
+    if (!figs.empty()) md += "## " + env + ": success rate and subgoal thresholds\n\n" + figs;
+  }
   for (const auto& t : tasks) {
     const auto& gs = by_task[t];
     md += "## " + t + "\n\n";
@@ -408,6 +592,15 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
     md += "Grid: every " + fmt_num(gs.front()->delta, "%.0f") + " env steps";
     if (std::isfinite(gs.front()->dt)) md += " (control period " + fmt_num(gs.front()->dt, "%.4g") + " s)";
     md += ". Table: [tables/" + t + ".md](tables/" + t + ".md)\n\n" + task_md(gs) + "\n";
+    std::string dist_figs;
+    for (const auto* g : gs)
+      if (dist_fig_of.count(g) && fs::exists(out / dist_fig_of[g]))
+        dist_figs += "![" + g->task() + " " + md_escape(g->label()) + "](" + dist_fig_of[g] + ")\n\n";
+    if (!dist_figs.empty())
+      md +=
+          "Distance of the HL actions' subgoals from the state reached, ‖g − f(s_end)‖ / ‖ε_task‖, per third "
+          "of training steps, summed over seeds (Fig. 5 of the ASRD paper):\n\n" +
+          dist_figs;
     md += "<details><summary>runs</summary>\n\n";
     for (const auto* g : gs) {
       md += "- " + md_escape(g->label()) + ":";

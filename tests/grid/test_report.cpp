@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -352,6 +354,263 @@ TEST(Report, OptionsAreCheckedBeforeAnythingIsWritten) {
   opt.python = "sh";  // a name on PATH
   EXPECT_NO_THROW(check_report_options(opt));
   fs::remove_all(root);
+}
+
+// A goal-task run folder: `steps` = train.steps; per row env_step, episodes, eval_success_rate, and, when the
+// run is a hierarchy, srd_l0_ship_pos and dist_hist_00 .. dist_hist_17 (the given bins; the others 0, all
+// NaN in a row with no bins before any training).
+struct GoalRow {
+  double step, episodes, success;
+  double srd = kNaN;
+  std::map<int, double> bins = {};  // empty: NaN bins
+};
+void make_goal_run(const fs::path& dir, const std::string& algo, const std::string& env, int seed,
+                   const std::string& steps, const std::vector<GoalRow>& rows, bool hierarchy,
+                   const std::string& state = "finished") {
+  fs::create_directories(dir);
+  std::ofstream(dir / "config.yaml") << "run:\n  algo: " << algo << "\n  env: " << env << "\n  seed: " << seed
+                                     << "\n  out: " << dir.string()
+                                     << "\n  preset: \"\"\nenv:\n  time_divisor: 1\ntrain:\n  steps: "
+                                     << steps << "\n";
+  std::ofstream m(dir / "metrics.csv");
+  m << "env_step,physical_time,episodes,updates,eval_return_mean,eval_return_std,eval_length_mean,"
+       "eval_success_rate,action_smoothness,action_hf_share,train_return_mean";
+  if (hierarchy) {
+    m << ",srd_l0_ship_pos,subgoal_success,subgoal_steps,subgoal_dist";
+    for (int k = 0; k < kDistBins; ++k) m << "," << dist_bin_column(k);
+  }
+  m << ",steps_per_s,wall_time_s\n";
+  for (const auto& r : rows) {
+    m << num(r.step) << "," << num(r.step * 0.05) << "," << num(r.episodes) << ",0," << num(-r.step)
+      << ",1,100," << num(r.success) << ",0.1,0.2,nan";
+    if (hierarchy) {
+      m << "," << num(r.srd) << ",0.5,10,0.3";
+      for (int k = 0; k < kDistBins; ++k)
+        m << "," << (r.bins.empty() ? "nan" : num(r.bins.count(k) ? r.bins.at(k) : 0.0));
+    }
+    m << ",1000,1\n";
+  }
+  std::ofstream(dir / "status.json") << "{\"state\": \"" << state << "\"}";
+}
+
+// Table 1 of the ASRD paper ("Subgoal Reachability in Goal Conditioned Hierarchical Reinforcement
+// Learning"): the mean success rate over the evaluations in the last 10 % of training steps.
+TEST(Report, FinalSuccessAveragesTheLastTenPercentOfTrainingSteps) {
+  const fs::path root = temp_dir("final_success");
+  // train.steps = 1e3: evaluations at env_step >= 900 count; 899 does not; a NaN success rate is no
+  // evaluation.
+  make_goal_run(root / "s0", "sac", "Drawbridge", 0, "1e3",
+                {{0, 0, 0.0}, {500, 5, 0.2}, {899, 9, 0.4}, {900, 10, 0.6}, {950, 11, kNaN}, {1000, 12, 1.0}},
+                false);
+  // Evaluated every 150 steps: 900 is the only one in the last 10 %.
+  make_goal_run(
+      root / "s1", "sac", "Drawbridge", 1, "1e3",
+      {{0, 0, 0.0}, {150, 1, 0.1}, {300, 2, 0.1}, {450, 3, 0.1}, {600, 4, 0.2}, {750, 5, 0.3}, {900, 6, 0.4}},
+      false);
+  // Unfinished at step 600: no evaluation in the last 10 %, so its last one counts.
+  make_goal_run(root / "s2", "sac", "Drawbridge", 2, "1e3", {{0, 0, 0.0}, {300, 3, 0.25}, {600, 6, 0.3}},
+                false, "interrupted");
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].total_steps, 1000.0);
+  EXPECT_DOUBLE_EQ(final_success(runs[0]), 0.8);  // (0.6 + 1.0) / 2
+  EXPECT_DOUBLE_EQ(final_success(runs[1]), 0.4);
+  EXPECT_DOUBLE_EQ(final_success(runs[2]), 0.3);
+  // The boundary is 0.9 * total steps itself, not a grid point.
+  RunData edge = runs[1];
+  edge.total_steps = 1001;  // 0.9 * 1001 = 900.9: the row at 900 is out, the last row counts
+  EXPECT_DOUBLE_EQ(final_success(edge), 0.4);
+  edge.rows.back()[0] = 901;  // env_step 901 >= 900.9
+  edge.rows.push_back(edge.rows.back());
+  edge.rows.back()[0] = 1001;
+  edge.rows.back()[7] = 0.6;  // eval_success_rate
+  EXPECT_DOUBLE_EQ(final_success(edge), 0.5);
+  // A run without success rates has none.
+  make_run(root / "flat", "acer", "Hopper", 1, 0, {{0, 0}, {300, 10}});
+  EXPECT_TRUE(std::isnan(final_success(load_run((root / "flat").string()))));
+
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 1u);
+  const GroupResult& g = groups[0];
+  EXPECT_EQ(g.success.n, 3);
+  EXPECT_DOUBLE_EQ(g.success.mean, 0.5);
+  EXPECT_DOUBLE_EQ(g.success.std, std::sqrt((0.09 + 0.01 + 0.04) / 3.0));
+  // The success curve on the 150-step grid (the most common interval): 0, 150, ..., 1050. Seed 0's 899 and
+  // 900 land on 900, the later one counts; 950 (NaN) and 1000 land on 1050.
+  EXPECT_EQ(g.delta, 150.0);
+  ASSERT_EQ(g.success_mean.size(), 8u);
+  EXPECT_EQ(g.success_n[6], 2);  // 900: seeds 0 and 1
+  EXPECT_DOUBLE_EQ(g.success_mean[6], (0.6 + 0.4) / 2);
+  EXPECT_EQ(g.success_n[7], 1);  // 1050: seed 0's 1000 (its 950 has no success rate, the 1000 wins anyway)
+  // Success AULC per run: seed 1's trapezoids over 0 .. 900: (0.05 + 0.1 + 0.1 + 0.15 + 0.25 + 0.35) / 6.
+  std::vector<double> s1 = resample(runs[1].column("env_step"), runs[1].column("eval_success_rate"), 150, 8);
+  EXPECT_NEAR(aulc(s1), 1.0 / 6.0, 1e-12);
+  EXPECT_EQ(g.success_aulc.n, 3);
+  EXPECT_TRUE(g.srd.empty());
+  EXPECT_FALSE(g.has_dist);
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
+// The ASRD paper's Fig. 5 from metrics.csv: a row's dist_hist_k is the per-episode count averaged over the
+// training episodes since the previous row, so its counts are dist_hist_k * (episodes - previous episodes).
+TEST(Report, DistHistogramCountsFromAveragedRows) {
+  EXPECT_EQ(dist_bin_column(7), "dist_hist_07");
+  EXPECT_EQ(dist_bin_column(17), "dist_hist_17");
+  EXPECT_EQ(dist_bin_label(0), "[0, 2^-8)");
+  EXPECT_EQ(dist_bin_label(1), "[2^-8, 2^-7)");
+  EXPECT_EQ(dist_bin_label(9), "[2^0, 2^1)");
+  EXPECT_EQ(dist_bin_label(16), "[2^7, 2^8)");
+  EXPECT_EQ(dist_bin_label(17), "[2^8, inf)");
+  // Thirds of 900 steps: (0, 300], (300, 600], (600, 900].
+  EXPECT_EQ(training_third(0, 900), 0);
+  EXPECT_EQ(training_third(300, 900), 0);
+  EXPECT_EQ(training_third(301, 900), 1);
+  EXPECT_EQ(training_third(600, 900), 1);
+  EXPECT_EQ(training_third(601, 900), 2);
+  EXPECT_EQ(training_third(900, 900), 2);
+
+  const fs::path root = temp_dir("dist");
+  const std::vector<GoalRow> rows0{
+      {0, 0, 0.0},                                                  // before training: NaN bins
+      {300, 4, 0.1, 0.5, {{9, 1.5}, {10, 0.25}}},                   // 4 episodes: 6 in bin 9, 1 in bin 10
+      {450, 7, 0.2, 0.4, {{9, 0.3333333333}, {17, 0.6666666667}}},  // 3 episodes: 1 and 2 (printed %.10g)
+      {600, 10, 0.3, 0.3},                      // NaN bins: nothing (its 3 episodes are lost)
+      {601, 12, 0.4, 0.2, {{0, 0.5}, {1, 3}}},  // 2 episodes: 1 and 6
+      {900, 15, 0.5, 0.1, {{16, 2}}},           // 3 episodes: 6
+  };
+  make_goal_run(root / "h0", "hits", "Platforms", 0, "900", rows0, true);
+  const RunData r0 = load_run((root / "h0").string());
+  const auto h = dist_histogram(r0, 900);
+  DistCounts want0{}, want1{}, want2{};
+  want0[9] = 6, want0[10] = 1;
+  want1[9] = 1, want1[17] = 2;
+  want2[0] = 1, want2[1] = 6, want2[16] = 6;
+  for (int k = 0; k < kDistBins; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_NEAR(h[0][static_cast<size_t>(k)], want0[static_cast<size_t>(k)], 1e-8);
+    EXPECT_NEAR(h[1][static_cast<size_t>(k)], want1[static_cast<size_t>(k)], 1e-8);
+    EXPECT_NEAR(h[2][static_cast<size_t>(k)], want2[static_cast<size_t>(k)], 1e-8);
+  }
+  // A second seed: the group's histogram is the sum over seeds; its first row is already after training.
+  make_goal_run(root / "h1", "hits", "Platforms", 1, "900",
+                {{200, 2, 0.0, 0.5, {{9, 2}}}, {900, 5, 0.5, 0.1, {{8, 1}}}}, true);
+  // A run without the columns has an all-zero histogram.
+  make_goal_run(root / "flat", "sac", "Platforms", 0, "900", {{0, 0, 0.0}, {900, 9, 0.5}}, false);
+  EXPECT_EQ(dist_histogram(load_run((root / "flat").string()), 900)[2], DistCounts{});
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 2u);
+  const GroupResult& hits = find(groups, "hits", "Platforms-d1");
+  ASSERT_TRUE(hits.has_dist);
+  EXPECT_EQ(hits.dist_total_steps, 900.0);
+  EXPECT_NEAR(hits.dist[0][9], 6 + 4, 1e-8);  // seed 1: 2 episodes x 2
+  EXPECT_NEAR(hits.dist[2][8], 3, 1e-8);      // seed 1: 3 episodes x 1
+  EXPECT_NEAR(hits.dist[2][16], 6, 1e-8);
+  ASSERT_EQ(hits.srd.count("srd_l0_ship_pos"), 1u);
+  EXPECT_FALSE(find(groups, "sac", "Platforms-d1").has_dist);
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
+// Success-rate and SRD curves (per env), Fig. 5 histograms (per group) and the success tables appear only
+// where the runs have the columns; a report of runs without them has none of it.
+TEST(Report, GoalOutputsOnlyWhereTheColumnsExist) {
+  const fs::path root = temp_dir("goal_outputs");
+  for (int seed : {0, 1}) {
+    const double b = 0.1 * seed;
+    make_goal_run(root / ("hits" + std::to_string(seed)), "hits", "Platforms", seed, "900",
+                  {{0, 0, 0.0},
+                   {300, 4, 0.2 + b, 0.5, {{9, 1.5}, {10, 0.5}}},
+                   {600, 8, 0.4 + b, 0.2, {{8, 1}, {9, 1}}},
+                   {900, 12, 0.6 + b, 0.1, {{6, 1}, {7, 2}}}},
+                  true);
+    make_goal_run(root / ("sac" + std::to_string(seed)), "sac", "Platforms", seed, "900",
+                  {{0, 0, 0.0}, {300, 4, 0.1}, {600, 8, 0.2 + b}, {900, 12, 0.3 + b}}, false);
+  }
+  make_run(root / "hopper", "acer", "Hopper", 1, 0, {{0, 0}, {100, 10}, {200, 20}, {300, 30}});
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 3u);
+  const fs::path out = root / "report";
+  ReportOptions opt;
+  opt.out_dir = out.string();
+  opt.plots = std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+  const ReportFiles files = write_report(groups, opt);
+
+  const std::string success_md = slurp(out / "tables" / "success.md");
+  // Only the tasks and algorithms with a success rate (Hopper and acer have none).
+  EXPECT_EQ(success_md,
+            "| Algorithm | Platforms-d1 |\n|---|---|\n| hits | **0.65 ± 0.05** |\n| sac | 0.35 ± 0.05 |\n");
+  EXPECT_EQ(
+      slurp(out / "tables" / "success.csv"),
+      "algorithm,Platforms-d1_mean,Platforms-d1_std,Platforms-d1_n\n\"hits\",0.65,0.05,2\n\"sac\",0.35,0.05,"
+      "2\n");
+  EXPECT_TRUE(fs::exists(out / "tables" / "success_aulc.csv"));
+  const std::string csv = slurp(out / "results.csv");
+  EXPECT_NE(csv.find("success_mean,success_std,success_n,success_aulc_mean,success_aulc_std,success_aulc_n,"
+                     "config_diff\n"),
+            std::string::npos)
+      << csv;
+  const std::string task = slurp(out / "tables" / "Platforms-d1.md");
+  EXPECT_NE(task.find("| **0.65 ± 0.05** | 2 (2) |"), std::string::npos) << task;
+  const auto cj = nlohmann::json::parse(slurp(out / "curves.json"));
+  ASSERT_EQ(cj["success"].size(), 1u);  // Platforms only
+  EXPECT_EQ(cj["success"][0]["file"], "curves/Platforms-success.png");
+  EXPECT_EQ(cj["success"][0]["groups"].size(), 2u);
+  ASSERT_EQ(cj["srd"].size(), 1u);
+  ASSERT_EQ(cj["srd"][0]["groups"].size(), 1u);  // hits only: the flat sac has no thresholds
+  EXPECT_EQ(cj["srd"][0]["groups"][0]["label"], "hits: ship_pos");
+  EXPECT_DOUBLE_EQ(cj["srd"][0]["groups"][0]["mean"][3].get<double>(), 0.1);
+  ASSERT_EQ(cj["dist"].size(), 1u);
+  EXPECT_EQ(cj["dist"][0]["file"], "curves/Platforms-d1-dist-hits.png");
+  EXPECT_EQ(cj["dist"][0]["thirds"][0]["label"], "env steps 0–300");
+  EXPECT_DOUBLE_EQ(cj["dist"][0]["thirds"][0]["counts"][9].get<double>(), 12.0);  // 2 seeds x 4 x 1.5
+  EXPECT_EQ(cj["dist"][0]["bins"][17], "[2^8, inf)");
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("## Success rate (last 10 % of training steps)"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Hopper: success rate"), std::string::npos) << md;
+  if (opt.plots) {
+    EXPECT_TRUE(files.plot_error.empty()) << files.plot_error;
+    for (const char* png :
+         {"curves/Platforms-success.png", "curves/Platforms-srd.png", "curves/Platforms-d1-dist-hits.png"}) {
+      ASSERT_TRUE(fs::exists(out / png)) << png;
+      EXPECT_GT(fs::file_size(out / png), 10000u) << png;
+      EXPECT_EQ(slurp(out / png).substr(1, 3), "PNG");
+      EXPECT_NE(std::find(files.pngs.begin(), files.pngs.end(), png), files.pngs.end()) << png;
+      EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png;
+    }
+    for (const char* png : {"curves/Hopper-success.png", "curves/Hopper-srd.png",
+                            "curves/Platforms-d1-dist-sac.png", "curves/Hopper-d1-dist-acer.png"})
+      EXPECT_FALSE(fs::exists(out / png)) << png;
+    EXPECT_EQ(files.pngs.size(), 5u);  // + the two task figures
+  }
+
+  // Without goal columns (or with NaN success rates only, as the trainer writes for other tasks): none of
+  // it, and results.csv keeps its columns.
+  const fs::path out2 = root / "report_hopper";
+  opt.out_dir = out2.string();
+  const auto hopper = analyse_runs({load_run((root / "hopper").string())});
+  const ReportFiles files2 = write_report(hopper, opt);
+  for (const char* f : {"tables/success.md", "tables/success.csv", "tables/success_aulc.md",
+                        "tables/success_aulc.csv", "curves/Hopper-success.png", "curves/Hopper-srd.png"})
+    EXPECT_FALSE(fs::exists(out2 / f)) << f;
+  const auto cj2 = nlohmann::json::parse(slurp(out2 / "curves.json"));
+  EXPECT_FALSE(cj2.contains("success"));
+  EXPECT_FALSE(cj2.contains("srd"));
+  EXPECT_FALSE(cj2.contains("dist"));
+  EXPECT_EQ(slurp(out2 / "results.csv").substr(0, slurp(out2 / "results.csv").find('\n')),
+            "env,time_divisor,algo,variant,runs,finished,final_step,final_mean,final_std,final_n,aulc_mean,"
+            "aulc_std,smoothness_mean,smoothness_std,hf_share_mean,hf_share_std,success_mean,success_std,"
+            "config_diff");
+  const std::string md2 = slurp(out2 / "report.md");
+  EXPECT_EQ(md2.find("uccess rate ("), std::string::npos) << md2;
+  EXPECT_EQ(md2.find("Goal tasks"), std::string::npos) << md2;
+  if (opt.plots) {
+    EXPECT_EQ(files2.pngs, (std::vector<std::string>{"curves/Hopper-d1.png"}));
+  }
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
 }
 
 TEST(Report, BadRunFoldersAreNamed) {

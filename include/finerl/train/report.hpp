@@ -16,8 +16,19 @@
 //  * Final result: mean +- std over runs of the value at the group's last grid point (runs that reach it).
 //  * AULC of a run: mean over consecutive grid pairs of the trapezoid (v_k + v_{k+1}) / 2 (pairs with both
 //    values present), i.e. the average return over training; the group's AULC is mean +- std over runs.
-//  * Smoothness (mean ||a_t - a_{t-1}||^2, high-frequency share) and success rate: the metrics.csv columns
-//    action_smoothness, action_hf_share, eval_success_rate at the final grid point, mean +- std over runs.
+//  * Smoothness (mean ||a_t - a_{t-1}||^2, high-frequency share): the metrics.csv columns action_smoothness,
+//    action_hf_share at the final grid point, mean +- std over runs.
+//
+// Goal tasks ("Subgoal Reachability in Goal Conditioned Hierarchical Reinforcement Learning", the ASRD paper;
+// docs/report.md, "Goal tasks"), only where the runs have the columns:
+//  * Final success (the paper's Table 1): per run, the mean eval_success_rate over the evaluations with
+//    env_step >= 0.9 * the run's total steps (its last row if none lies there); mean +- std over runs.
+//    Success AULC: the AULC above of the resampled success-rate curve.
+//  * Success-rate and SRD (srd_l<l>_<key>) curves on the group's grid, mean +- std over runs.
+//  * The HL actions' ||g - f(s_end)|| / ||eps_task|| histogram (the paper's Fig. 5) per third of training:
+//    the counts of a row are dist_hist_<k> * (its episodes - the previous row's), summed over the rows of a
+//    third and over the runs.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -30,10 +41,12 @@ struct RunData {
   std::string algo, env, state;  // state from status.json ("" if none)
   int time_divisor = 1;
   int64_t seed = 0;
-  std::map<std::string, std::string> config;                  // flattened resolved config.yaml
-  std::vector<std::string> columns;                           // metrics.csv header
-  std::vector<std::vector<double>> rows;                      // metrics.csv values (NaN for nan / empty)
+  std::map<std::string, std::string> config;  // flattened resolved config.yaml
+  std::vector<std::string> columns;           // metrics.csv header
+  std::vector<std::vector<double>> rows;      // metrics.csv values (NaN for nan / empty)
+  double total_steps = 0.0;  // train.steps of the config, else status.json's total_steps, else the last step
   std::vector<double> column(const std::string& name) const;  // all NaN if the column is absent
+  bool has_values(const std::string& name) const;             // the column exists and has a finite value
 };
 
 // Loads one run folder (config.yaml, metrics.csv, status.json). Throws IoError naming the file and problem.
@@ -46,6 +59,26 @@ std::vector<double> resample(const std::vector<double>& steps, const std::vector
                              double delta, size_t n_points);
 // Per-run AULC of a resampled curve (NaN if no value is present).
 double aulc(const std::vector<double>& curve);
+
+// The ASRD paper's Table 1 metric of one run: the mean of eval_success_rate over the evaluations (rows with a
+// finite success rate) whose env_step >= 0.9 * total_steps; the last evaluation if none lies there; NaN if
+// the run has no success rate.
+double final_success(const RunData& run);
+
+// The HL-action distance histogram of the ASRD paper's Fig. 5, in units of ||eps_task||_2 (the columns
+// dist_hist_00 .. dist_hist_17 of a hierarchy's metrics.csv): bin 0 = [0, 2^-8), bin k = [2^(k-9), 2^(k-8))
+// for k = 1 .. 16, bin 17 = [2^8, inf).
+constexpr int kDistBins = 18;
+using DistCounts = std::array<double, kDistBins>;
+std::string dist_bin_column(int k);  // "dist_hist_07"
+std::string dist_bin_label(int k);   // "[2^-2, 2^-1)", "[0, 2^-8)", "[2^8, inf)"
+// Which third of training the row at env step x of a run of total_steps steps belongs to: 0 for x in
+// [0, T/3], 1 for (T/3, 2T/3], 2 above (a row covers the steps since the previous row).
+int training_third(double env_step, double total_steps);
+// Per third of training (training_third(env_step, total_steps)), the counts of HL actions per bin: row i
+// adds dist_hist_k[i] * (episodes[i] - episodes[i-1]) (episodes[-1] = 0; rows with a missing bin, such as
+// those before any training, add nothing). All zero when the run lacks the columns.
+std::array<DistCounts, 3> dist_histogram(const RunData& run, double total_steps);
 
 struct Stat {
   double mean = 0.0, std = 0.0;  // NaN when n = 0
@@ -65,7 +98,23 @@ struct GroupResult {
   std::vector<double> steps;  // grid
   std::vector<double> curve_mean, curve_std;
   std::vector<int> curve_n;
-  Stat final_return, aulc, smoothness, hf_share, success;
+  Stat final_return, aulc, smoothness, hf_share;
+  // Goal tasks (empty / n = 0 where the runs lack the columns): final success (last 10 % of training) and
+  // the AULC of the success rate; the success-rate curve on the grid.
+  Stat success, success_aulc;
+  std::vector<double> success_mean, success_std;
+  std::vector<int> success_n;
+  // SRD curves: metrics.csv column (srd_l0_ship_pos ...) -> mean and std over runs on the grid.
+  struct Curve {
+    std::vector<double> mean, std;
+    std::vector<int> n;
+  };
+  std::map<std::string, Curve> srd;
+  // Fig. 5 histogram: counts per third of training (steps [0, T/3], (T/3, 2T/3], (2T/3, T], T = the
+  // largest total_steps of the group's runs), summed over runs; has_dist when the runs have the columns.
+  bool has_dist = false;
+  double dist_total_steps = 0.0;
+  std::array<DistCounts, 3> dist{};
   std::string label() const;  // "acerac" or "susacer (e0=2, te=3e4)"
   std::string task() const;   // "Hopper-d3"
 };
