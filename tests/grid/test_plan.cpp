@@ -332,9 +332,10 @@ preset: "{algo}/{env}"
     EXPECT_EQ(c.preset, c.algo + "/" + (c.env == "Drawbridge" ? "drawbridge" : "pendulumhac")) << c.name;
   }
   try {
-    parse_plan("name: h\nalgos: [hac, hits]\nenvs: [Drawbridge]\nseeds: 1\nbudget: {steps: {hac: 5e5}, "
-               "eval_every: 1e5}\n",
-               "h.yaml");
+    parse_plan(
+        "name: h\nalgos: [hac, hits]\nenvs: [Drawbridge]\nseeds: 1\nbudget: {steps: {hac: 5e5}, "
+        "eval_every: 1e5}\n",
+        "h.yaml");
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("budget.steps"), std::string::npos) << e.what();
