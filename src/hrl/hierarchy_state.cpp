@@ -42,7 +42,7 @@ void HierarchyAgent::save(Archive& ar) const {
   }
   for (size_t l = 0; l < thresholds_.size(); ++l)
     thresholds_[l].save(ar, "hrl/srd" + std::to_string(l) + "/");
-  ar.put_rng("hrl/rng", rng_);
+  ar.put_rng("hrl/rng/hierarchy", rng_);
   ar.put("hrl/total_steps", total_steps_);
   ar.put_vector("hrl/last_learn", last_learn_);
   put_flag(ar, "hrl/learn_pending", learn_pending_);
@@ -94,7 +94,7 @@ void HierarchyAgent::load(const Archive& ar) {
   }
   for (size_t l = 0; l < thresholds_.size(); ++l)
     thresholds_[l].load(ar, "hrl/srd" + std::to_string(l) + "/");
-  ar.get_rng("hrl/rng", rng_);
+  ar.get_rng("hrl/rng/hierarchy", rng_);
   total_steps_ = ar.get<int64_t>("hrl/total_steps");
   const auto last = ar.get_vector<int64_t>("hrl/last_learn");
   if (last.size() != last_learn_.size())

@@ -18,7 +18,19 @@ namespace {
 Config small_config(const std::string& algo) {
   Config c;
   const bool acer = algo.rfind("acer", 0) == 0 || algo == "susacer";
-  if (algo == "ppo") {
+  if (algo == "hac" || algo == "hits") {  // episodes of at most 2 x 100 steps, so learning happens in 250
+    c.set(algo + ".budget", "2");
+    if (algo == "hac")
+      c.set_list("hac.horizon", {"100"});
+    else
+      c.set("hits.delta_t_max", "100");
+    c.set("train.steps", "2000");
+    for (const char* l : {".level0.", ".level1."}) {
+      c.set(algo + l + "batch_size", "16");
+      c.set(algo + l + "buffer_size", "5000");
+      c.set_list(algo + l + "hidden", {"8", "8"});
+    }
+  } else if (algo == "ppo") {
     c.set("ppo.horizon", "64");
     c.set("ppo.minibatch", "32");
     c.set("ppo.epochs", "1");
@@ -38,6 +50,7 @@ void train(Agent& agent, Env& env, int steps) {
   obs.assign(o.begin(), o.end());
   agent.on_episode_start();
   for (int t = 1; t <= steps; ++t) {
+    if (agent.ended_episode()) agent.on_episode_start();  // a hierarchy that spent its budget (no env reset)
     agent.act(obs, true, action);
     const auto r = env.step(action);
     agent.observe(Transition{obs, action, r.reward, r.terminated, r.truncated, r.obs});
@@ -55,10 +68,14 @@ class AgentState : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(AgentState, LoadThenSaveGivesTheSameBlobsAndEveryBlobIsRequired) {
   const std::string algo = GetParam();
-  auto env = make_env("Pendulum");
+  // The hierarchies run on a goal task's hierarchy view; every other agent on Pendulum.
+  const bool hierarchy = algo == "hac" || algo == "hits";
+  EnvOptions eo;
+  if (hierarchy) eo.goal_view = GoalView::Hierarchy;
+  auto env = make_env(hierarchy ? "PendulumHAC" : "Pendulum", eo);
   const Config cfg = small_config(algo);
   auto a = make_agent(algo, AgentContext{env->spec(), cfg, 3});
-  train(*a, *env, 150);
+  train(*a, *env, hierarchy ? 250 : 150);
   Archive saved;
   a->save(saved);
   auto b = make_agent(algo, AgentContext{env->spec(), cfg, 77});  // another seed: all state from the archive
