@@ -180,6 +180,27 @@ TEST(Hierarchy, AsrdAdaptsAfterNTrainingPushesAndTestEpisodesPushNothing) {
   EXPECT_NE(std::vector<double>(h.threshold(0).per_key().begin(), h.threshold(0).per_key().end()), eps0);
 }
 
+TEST(Hierarchy, AsrdEvaluatesTheEndedActionWithTheOldThresholdThenPushes) {
+  // eps0 huge: the first HL action is achieved at its first step. Had the error been pushed before the
+  // evaluation, the threshold would be that action's own error |d| (N = 1, median = |d|), and the strict test
+  // |d| < |d| would fail: the action would not have ended. After it, eps = |d_1| applies to the next action.
+  auto s =
+      make("hac", "PendulumHAC",
+           with(kSmall, {"hac.budget=10", "srd.mode=asrd", "srd.window=1", "srd.q=0.5", "srd.multiplier=1e9",
+                         "hac.level0.updates_per_step=0", "hac.level1.updates_per_step=0"}));
+  auto& h = s.hier();
+  std::vector<float> obs(s.env->spec().observation.dim()), action(s.env->spec().action.dim());
+  auto first = s.env->reset(9);
+  std::copy(first.begin(), first.end(), obs.begin());
+  h.on_episode_start();
+  h.act(obs, true, action);
+  const StepResult st = s.env->step(action);
+  std::vector<float> next(st.obs.begin(), st.obs.end());
+  h.observe(Transition{obs, action, st.reward, st.terminated, st.truncated, next});
+  EXPECT_EQ(h.threshold(0).pushes(), 1);  // the HL action ended at its first step: achieved under eps0
+  for (double e : h.threshold(0).per_key()) EXPECT_LT(e, 1e3);  // now |d_1| per key, not eps0 (~1e8)
+}
+
 TEST(Hierarchy, ThreeLevelHacRuns) {
   auto s = make("hac", "PendulumHAC",
                 {"hac.levels=3", "hac.budget=10", "hac.horizon=[10, 10]", "srd.multiplier=1e-9",
