@@ -117,7 +117,7 @@ HierarchyConfig HierarchyConfig::from(const Config& c, HrlAlgo algo, const goal:
     const std::string p = a + "level" + std::to_string(l) + ".";
     int64_t act_dim = l == 0 ? static_cast<int64_t>(task.action.dim()) : sub_dim;
     if (top && algo == HrlAlgo::Hits) act_dim += 1;  // [delta_t, goal]
-    // Replay capacity as the reference code sizes it (hrl_asrd: HiTS scripts/run/graphs.py): transitions per
+    // Replay capacity as the reference code sizes it (the HiTS repository's scripts/run/graphs.py): transitions per
     // run times (n_hindsight + 1). HiTS level 0 stores one transition per env step; a HAC level l one per
     // action, i.e. episodes * prod_{j >= l} (actions per goal of level j).
     const int n_hg = static_cast<int>(c.has(p + "n_hindsight") ? c.get_int(p + "n_hindsight", 3) : 3);
