@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FINERL_BUILD_TESTS "Build the test suite" ON)
 option(FINERL_BUILD_BENCH "Build the Google Benchmarks" ON)
 option(FINERL_WERROR "Treat warnings as errors" OFF)
+# libFuzzer targets for the parsers of user-supplied files (docs/testing.md, "Fuzzing"): builds only
+# tests/fuzz and the torch-free libraries it links, with -fsanitize=fuzzer,address,undefined. Needs clang.
+option(FINERL_FUZZ "Build only the libFuzzer targets (tests/fuzz) and their torch-free libraries" OFF)
 
 # Sanitizers for every target (docs/testing.md, "Sanitizer build"): e.g. -DFINERL_SANITIZE=address,undefined.
 # UBSan findings abort the test (no recovery), so a report fails the run like an assertion.
@@ -25,10 +28,31 @@ if(FINERL_SANITIZE)
   endif()
 endif()
 
+# Clang 16 is the oldest Debian clang that compiles the sources (clang 14 rejects C++20 lambda captures of
+# structured bindings). LibTorch is never compiled with it: the fuzz build leaves out every torch library.
+if(FINERL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
+    message(FATAL_ERROR "FINERL_FUZZ=ON needs clang >= 16 with libFuzzer (Debian 12: apt-get install "
+                        "clang-16 libclang-rt-16-dev; configure with CC=clang-16 CXX=clang++-16, as "
+                        "`make fuzz` does); the C++ compiler is ${CMAKE_CXX_COMPILER_ID} "
+                        "${CMAKE_CXX_COMPILER_VERSION}")
+  endif()
+  if(FINERL_SANITIZE)
+    message(FATAL_ERROR "FINERL_FUZZ=ON brings its own sanitizers (address, undefined): "
+                        "leave FINERL_SANITIZE empty")
+  endif()
+  # -O1 after the build type's -O3: the usual libFuzzer trade-off of speed against compile time.
+  add_compile_options(-O1 -gline-tables-only -fno-omit-frame-pointer
+                      -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 include(cmake/finerl_helpers.cmake)
 
-find_package(Torch REQUIRED)
+if(NOT FINERL_FUZZ)
+  find_package(Torch REQUIRED)
+endif()
 find_package(mujoco REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -37,6 +61,21 @@ find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(BLAS REQUIRED)  # the flat-buffer MLP engine calls CBLAS directly (OpenBLAS at run time)
+
+# The fuzz build: the torch-free layers and tests/fuzz only. src/algo and src/hrl also define torch libraries,
+# so they are added EXCLUDE_FROM_ALL: only what a fuzz target links (finerl_agent_reference through
+# finerl_train, finerl_hrl_core) is built from them.
+if(FINERL_FUZZ)
+  add_subdirectory(src/core)
+  add_subdirectory(src/env)
+  add_subdirectory(src/replay)
+  add_subdirectory(src/algo EXCLUDE_FROM_ALL)
+  add_subdirectory(src/hrl EXCLUDE_FROM_ALL)
+  add_subdirectory(src/train)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # Layers, bottom to top (arrows point down only; see docs/architecture.md).
 add_subdirectory(src/core)

@@ -3,7 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -146,6 +149,26 @@ std::vector<std::string> Archive::keys() const {
   k.reserve(blobs_.size());
   for (const auto& [name, _] : blobs_) k.push_back(name);
   return k;
+}
+
+void Archive::get_rng(const std::string& key, Rng& rng) const {
+  const std::string& b = get_bytes(key);
+  if (b.size() != sizeof(RngState)) size_error(key, b.size(), sizeof(RngState));
+  // The flag byte is checked before the bytes become a RngState: a bool object must hold 0 or 1.
+  const auto flag = static_cast<unsigned char>(b[offsetof(RngState, has_spare)]);
+  if (flag > 1)
+    throw CheckpointError("archive entry '" + key + "' is not a random-stream state (spare flag byte " +
+                          std::to_string(flag) + ", expected 0 or 1; corrupt checkpoint)");
+  RngState st;
+  std::memcpy(&st, b.data(), sizeof(RngState));
+  if (st.s == std::array<uint64_t, 4>{})
+    throw CheckpointError("archive entry '" + key +
+                          "' is not a random-stream state (all-zero generator state; corrupt checkpoint)");
+  if (st.has_spare && !std::isfinite(st.spare_normal))
+    throw CheckpointError(
+        "archive entry '" + key +
+        "' is not a random-stream state (non-finite spare normal value; corrupt checkpoint)");
+  rng.set_state(st);
 }
 
 void Archive::size_error(const std::string& key, size_t got, size_t want) {

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -60,6 +61,49 @@ void check_key(const std::string& key) {
   if (!ok)
     throw ConfigError("invalid config key '" + key +
                       "': keys are dot-separated names of letters, digits, '_' and '-' (e.g. train.steps)");
+}
+
+// Values are printable UTF-8 text (YAML 1.2's character set; tabs and newlines are the only control
+// characters). yaml-cpp reads other bytes, or a carriage return at the very end of a file, into a value
+// unchanged, but its emitter writes them so that they read back as another value from the run's config.yaml.
+void check_text(const std::string& key, const std::string& value) {
+  const auto* p = reinterpret_cast<const unsigned char*>(value.data());
+  const size_t n = value.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    size_t len = 0;                 // 0: not a lead byte
+    unsigned lo = 0x80, hi = 0xBF;  // range of the second byte (excludes overlongs, surrogates, > U+10FFFF)
+    if (c < 0x80) {
+      len = 1;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      lo = c == 0xE0 ? 0xA0 : 0x80;
+      hi = c == 0xED ? 0x9F : 0xBF;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      lo = c == 0xF0 ? 0x90 : 0x80;
+      hi = c == 0xF4 ? 0x8F : 0xBF;
+    }
+    if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", c);
+      throw ConfigError("config key '" + key + "': the value has the control character " + byte +
+                        " at offset " + std::to_string(i) +
+                        " (values are text: tabs and newlines are the only control characters allowed)");
+    }
+    bool ok = len > 0 && i + len <= n;
+    for (size_t k = 1; ok && k < len; ++k)
+      ok = k == 1 ? p[i + 1] >= lo && p[i + 1] <= hi : (p[i + k] & 0xC0) == 0x80;
+    if (!ok) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", c);
+      throw ConfigError("config key '" + key + "': the value is not UTF-8 text (byte " + byte +
+                        " at offset " + std::to_string(i) + ")");
+    }
+    i += len;
+  }
 }
 
 // Parses the whole of `text` as a double (YAML spellings of infinity accepted); nullopt if it is not a
@@ -183,9 +227,14 @@ std::optional<std::string> did_you_mean(const std::string& word, const std::vect
 // ---- loading ----
 
 namespace {
+// A config has a few hundred settings. YAML aliases can make a short file stand for a tree of billions of nodes
+// (`b: {x: *a, y: *a}`, repeated), so the walk stops, with an error, beyond this many map entries.
+constexpr size_t kMaxEntries = 10'000;
+
 struct Flattener {
   const std::string& source;
   std::map<std::string, std::pair<std::vector<std::string>, bool>>& out;  // key -> (items, is_list)
+  size_t entries = 0;
 
   static std::string scalar_text(const YAML::Node& n) { return n.IsNull() ? std::string() : n.Scalar(); }
 
@@ -212,6 +261,9 @@ struct Flattener {
 
   void walk(const std::string& prefix, const YAML::Node& node) {
     for (const auto& kv : node) {
+      if (++entries > kMaxEntries)
+        throw ConfigError(source + ": more than " + std::to_string(kMaxEntries) +
+                          " settings (YAML aliases that expand into a huge tree?)");
       if (!kv.first.IsScalar())
         throw ConfigError(where(source, kv.first.Mark()) + ": map keys must be plain names");
       const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
@@ -237,7 +289,8 @@ Config Config::from_yaml_string(const std::string& text, const std::string& sour
     throw ConfigError(source + ": the top level must be a map of sections (e.g. 'train: {steps: 1000}')");
   std::map<std::string, std::pair<std::vector<std::string>, bool>> flat;
   try {
-    Flattener{source, flat}.walk("", root);
+    Flattener flattener{source, flat};
+    flattener.walk("", root);
   } catch (const YAML::Exception& e) {
     throw ConfigError(where(source, e.mark) + ": malformed YAML: " + e.msg);
   }
@@ -321,12 +374,14 @@ void check_no_section_clash(const Map& values, const std::string& key) {
 
 void Config::set(const std::string& key, const std::string& value) {
   check_key(key);
+  check_text(key, value);
   if (!values_.count(key)) check_no_section_clash(values_, key);
   values_[key] = Value{{value}, false};
 }
 
 void Config::set_list(const std::string& key, const std::vector<std::string>& values) {
   check_key(key);
+  for (const auto& v : values) check_text(key, v);
   if (!values_.count(key)) check_no_section_clash(values_, key);
   values_[key] = Value{values, true};
 }

@@ -213,6 +213,8 @@ void ReplayBuffer::save(Archive& ar, const std::string& prefix) const {
   ar.put(key(prefix, "final_cursor"), st_.final_cursor);
 }
 
+// Every entry is checked before anything is copied, so a refused checkpoint leaves the buffer as it was (and
+// usable): the per-step arrays are this buffer's preallocated ones and are only written once all checks pass.
 void ReplayBuffer::load(const Archive& ar, const std::string& prefix) {
   auto expect = [&](const char* name, int64_t mine, int64_t theirs) {
     if (mine != theirs)
@@ -223,52 +225,77 @@ void ReplayBuffer::load(const Archive& ar, const std::string& prefix) {
   expect("obs_dim", spec_.obs_dim, ar.get<int>(key(prefix, "obs_dim")));
   expect("act_dim", spec_.act_dim, ar.get<int>(key(prefix, "act_dim")));
   expect("behaviour_dim", spec_.behaviour_dim, ar.get<int>(key(prefix, "behaviour_dim")));
-  State st;
-  st.total = ar.get<int64_t>(key(prefix, "total"));
-  st.size = ar.get<int64_t>(key(prefix, "size"));
-  if (st.size < 0 || st.size > spec_.capacity || st.total < st.size ||
-      (st.size < spec_.capacity && st.total != st.size))
-    throw CheckpointError(
-        "replay checkpoint '" + prefix + "': inconsistent total = " + std::to_string(st.total) +
-        ", size = " + std::to_string(st.size) + " (capacity " + std::to_string(spec_.capacity) + ")");
-  // Reuse this buffer's preallocated arrays: copy the stored rows, zero the rest.
-  st.obs = std::move(st_.obs);
-  st.action = std::move(st_.action);
-  st.reward = std::move(st_.reward);
-  st.behaviour = std::move(st_.behaviour);
-  st.terminated = std::move(st_.terminated);
-  st.episode_end = std::move(st_.episode_end);
-  st.flagged = std::move(st_.flagged);
-  st.final_slot = std::move(st_.final_slot);
-  st.flag_fifo = std::move(st_.flag_fifo);
-  const size_t n = static_cast<size_t>(st.size);
-  auto rows = [&](const char* name, auto& v, size_t width, auto fill) {
+  const int64_t cap = spec_.capacity;
+  const int64_t total = ar.get<int64_t>(key(prefix, "total"));
+  const int64_t size = ar.get<int64_t>(key(prefix, "size"));
+  // total < 2^62: far beyond any run, and push() can count on from there without overflow.
+  if (size < 0 || size > cap || total < size || (size < cap && total != size) || total >= (int64_t{1} << 62))
+    throw CheckpointError("replay checkpoint '" + prefix +
+                          "': inconsistent total = " + std::to_string(total) +
+                          ", size = " + std::to_string(size) + " (capacity " + std::to_string(cap) + ")");
+  const size_t n = static_cast<size_t>(size);
+  // The stored rows: n x width elements of T each.
+  auto rows = [&](const char* name, size_t width, size_t elem) -> const std::string& {
+    const std::string& b = ar.get_bytes(key(prefix, name));
+    if (b.size() != n * width * elem)
+      throw CheckpointError("archive entry '" + key(prefix, name) + "' has " + std::to_string(b.size()) +
+                            " bytes, expected " + std::to_string(n * width * elem) +
+                            " (mismatched checkpoint)");
+    return b;
+  };
+  const std::string& obs = rows("obs", udim(spec_.obs_dim), sizeof(float));
+  const std::string& action = rows("action", udim(spec_.act_dim), sizeof(float));
+  const std::string& reward = rows("reward", 1, sizeof(float));
+  const std::string& behaviour = rows("behaviour", udim(spec_.behaviour_dim), sizeof(float));
+  const std::string& terminated = rows("terminated", 1, 1);
+  const std::string& episode_end = rows("episode_end", 1, 1);
+  const std::string& flagged = rows("flagged", 1, 1);
+  const std::string& final_slot = rows("final_slot", 1, sizeof(int32_t));
+  std::vector<float> final_obs = ar.get_vector<float>(key(prefix, "final_obs"));
+  std::vector<int64_t> final_owner = ar.get_vector<int64_t>(key(prefix, "final_owner"));
+  const int64_t final_cursor = ar.get<int64_t>(key(prefix, "final_cursor"));
+  const int64_t fcap = static_cast<int64_t>(final_owner.size());
+  if (fcap == 0 || fcap > std::numeric_limits<int32_t>::max() ||
+      final_obs.size() != urow(fcap, spec_.obs_dim) || final_cursor < 0 || final_cursor >= fcap)
+    throw CheckpointError("replay checkpoint '" + prefix + "': final-obs ring of " + std::to_string(fcap) +
+                          " slots does not match its data (" + std::to_string(final_obs.size()) +
+                          " floats, cursor " + std::to_string(final_cursor) + ")");
+  for (int64_t f = 0; f < fcap; ++f)
+    if (final_owner[static_cast<size_t>(f)] < -1 || final_owner[static_cast<size_t>(f)] >= total)
+      throw CheckpointError("replay checkpoint '" + prefix + "': final-obs slot " + std::to_string(f) +
+                            " names step " + std::to_string(final_owner[static_cast<size_t>(f)]) +
+                            ", not a step pushed so far (" + std::to_string(total) + ")");
+  // An episode-end step owns its final-obs slot; any other step has none.
+  const int64_t first = total - size;
+  for (size_t i = 0; i < n; ++i) {
+    int32_t f;
+    std::memcpy(&f, final_slot.data() + i * sizeof(int32_t), sizeof f);
+    const int64_t logical = first + (static_cast<int64_t>(i) - first % cap + cap) % cap;
+    const bool ok =
+        episode_end[i] != 0 ? f >= 0 && f < fcap && final_owner[static_cast<size_t>(f)] == logical : f == -1;
+    if (!ok)
+      throw CheckpointError("replay checkpoint '" + prefix + "': step slot " + std::to_string(i) +
+                            " has an invalid final-obs slot " + std::to_string(f));
+  }
+  // All checks passed: copy the stored rows into this buffer's arrays and zero the rest.
+  auto copy = [&](auto& v, const std::string& bytes, size_t width, auto fill) {
     using T = std::decay_t<decltype(v[0])>;
-    ar.get_into<T>(key(prefix, name), std::span<T>(v.data(), n * width));
+    if (!bytes.empty()) std::memcpy(v.data(), bytes.data(), bytes.size());
     std::fill(v.begin() + static_cast<std::ptrdiff_t>(n * width), v.end(), static_cast<T>(fill));
   };
-  rows("obs", st.obs, udim(spec_.obs_dim), 0);
-  rows("action", st.action, udim(spec_.act_dim), 0);
-  rows("reward", st.reward, 1, 0);
-  rows("behaviour", st.behaviour, udim(spec_.behaviour_dim), 0);
-  rows("terminated", st.terminated, 1, 0);
-  rows("episode_end", st.episode_end, 1, 0);
-  rows("flagged", st.flagged, 1, 0);
-  rows("final_slot", st.final_slot, 1, -1);
-  st.final_obs = ar.get_vector<float>(key(prefix, "final_obs"));
-  st.final_owner = ar.get_vector<int64_t>(key(prefix, "final_owner"));
-  st.final_cursor = ar.get<int64_t>(key(prefix, "final_cursor"));
-  const int64_t fcap = static_cast<int64_t>(st.final_owner.size());
-  if (fcap == 0 || st.final_obs.size() != urow(fcap, spec_.obs_dim) || st.final_cursor < 0 ||
-      st.final_cursor >= fcap)
-    throw CheckpointError("replay checkpoint '" + prefix + "': final-obs ring of " + std::to_string(fcap) +
-                          " slots does not match its data (" + std::to_string(st.final_obs.size()) +
-                          " floats, cursor " + std::to_string(st.final_cursor) + ")");
-  for (size_t i = 0; i < n; ++i)
-    if (st.episode_end[i] ? (st.final_slot[i] < 0 || st.final_slot[i] >= fcap) : st.final_slot[i] != -1)
-      throw CheckpointError("replay checkpoint '" + prefix + "': step slot " + std::to_string(i) +
-                            " has an invalid final-obs slot " + std::to_string(st.final_slot[i]));
-  st_ = std::move(st);
+  copy(st_.obs, obs, udim(spec_.obs_dim), 0);
+  copy(st_.action, action, udim(spec_.act_dim), 0);
+  copy(st_.reward, reward, 1, 0);
+  copy(st_.behaviour, behaviour, udim(spec_.behaviour_dim), 0);
+  copy(st_.terminated, terminated, 1, 0);
+  copy(st_.episode_end, episode_end, 1, 0);
+  copy(st_.flagged, flagged, 1, 0);
+  copy(st_.final_slot, final_slot, 1, -1);
+  st_.total = total;
+  st_.size = size;
+  st_.final_obs = std::move(final_obs);
+  st_.final_owner = std::move(final_owner);
+  st_.final_cursor = final_cursor;
   rebuild_flag_fifo();
 }
 

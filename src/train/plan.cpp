@@ -31,6 +31,11 @@ struct Override {
 };
 
 const char* const kAxes[] = {"algo", "env", "d", "variant"};
+// The largest plan of plans/ has 300 cells; a plan that expands to more than this is a typo (`seeds: 1e5`, a
+// sweep over too many keys), refused before its cells are built.
+constexpr int64_t kMaxCells = 10'000;
+constexpr double kMaxSteps = 9e15;          // budgets, seeds: integers exactly representable as doubles
+constexpr int64_t kMaxDivisor = 1'000'000;  // env.time_divisor's range
 
 [[noreturn]] void fail(const std::string& source, const std::string& msg) {
   throw ConfigError("plan " + source + ": " + msg);
@@ -95,15 +100,30 @@ std::string sanitize(const std::string& s) {
   return out;
 }
 
-int64_t positive_int(const std::string& text, const std::string& source, const std::string& field) {
+int64_t positive_int(const std::string& text, const std::string& source, const std::string& field,
+                     double max = kMaxSteps) {
   const auto v = as_number(text);
-  if (!v || *v != std::round(*v) || *v < 1 || *v > 9e15)
-    fail(source, field + " = " + text + " must be a positive integer (3e6 style accepted)");
+  if (!v || *v != std::round(*v) || *v < 1 || *v > max)
+    fail(source, field + " = " + text + " must be a positive integer (3e6 style accepted)" +
+                     (max < kMaxSteps ? " of at most " + format_number(max) : ""));
   return static_cast<int64_t>(*v);
 }
 
-int64_t scaled(int64_t base, double factor) {
-  return std::max<int64_t>(1, static_cast<int64_t>(std::llround(static_cast<double>(base) * factor)));
+// base x factor rounded, at least 1; a result beyond kMaxSteps is an error naming `what`.
+int64_t scaled(int64_t base, double factor, const std::string& source, const std::string& what) {
+  const double v = std::round(static_cast<double>(base) * factor);
+  if (!(v <= kMaxSteps))
+    fail(source, what + ": " + format_number(static_cast<double>(base)) + " x " + format_number(factor) +
+                     " is out of range: must be at most " + format_number(kMaxSteps));
+  return std::max<int64_t>(1, static_cast<int64_t>(v));
+}
+
+// A budget at divisor d: base x d, exactly (an error naming `what` beyond kMaxSteps).
+int64_t times_divisor(int64_t base, int d, const std::string& source, const std::string& what) {
+  if (static_cast<double>(base) * d > kMaxSteps)
+    fail(source, what + " x d: " + format_number(static_cast<double>(base)) + " x " + std::to_string(d) +
+                     " is out of range: must be at most " + format_number(kMaxSteps));
+  return base * d;
 }
 
 // A cell's value of an overrides `when` axis (algo, env, d, variant).
@@ -159,9 +179,8 @@ void check_overrides(const std::vector<Override>& overrides, const std::vector<P
   fail(source, msg);
 }
 
-}  // namespace
-
-Plan parse_plan(const std::string& yaml_text, const std::string& source, double scale) {
+// parse_plan without the conversion of yaml-cpp's exceptions.
+Plan parse_plan_yaml(const std::string& yaml_text, const std::string& source, double scale) {
   if (!(scale > 0.0) || !std::isfinite(scale))
     fail(source, "--scale = " + format_number(scale) + " is out of range: must be a finite number > 0");
   YAML::Node root;
@@ -195,11 +214,13 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
   if (root["time_divisors"]) {
     divisors.clear();
     for (const auto& s : scalar_list(root["time_divisors"], source, "time_divisors"))
-      divisors.push_back(static_cast<int>(positive_int(s, source, "time_divisors[]")));
+      divisors.push_back(
+          static_cast<int>(positive_int(s, source, "time_divisors[]", static_cast<double>(kMaxDivisor))));
   }
   std::vector<int64_t> seeds;
   if (root["seeds"].IsScalar()) {
-    const int64_t n = positive_int(root["seeds"].Scalar(), source, "seeds (a count)");
+    const int64_t n =
+        positive_int(root["seeds"].Scalar(), source, "seeds (a count)", static_cast<double>(kMaxCells));
     for (int64_t s = 0; s < n; ++s) seeds.push_back(s);
   } else {
     for (const auto& s : scalar_list(root["seeds"], source, "seeds")) {
@@ -320,7 +341,7 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
   if (root["variants"]) {
     if (!root["variants"].IsSequence()) fail(source, "variants must be a list of {name: ..., set: {...}}");
     for (const auto& v : root["variants"]) {
-      if (!v["name"]) fail(source, "each variants[] entry needs a name");
+      if (!v.IsMap() || !v["name"]) fail(source, "each variants[] entry needs a name");
       variants.push_back(
           {sanitize(scalar(v["name"], source, "variants[].name")), set_map(v["set"], source, "set")});
     }
@@ -332,8 +353,11 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
       const std::string key = kv.first.Scalar();
       const std::string shortname = key.substr(key.rfind('.') + 1);
       std::vector<Variant> next;
+      const auto values = scalar_list(kv.second, source, "sweep." + key);
+      if (static_cast<double>(product.size()) * static_cast<double>(values.size()) > kMaxCells)
+        fail(source, "sweep makes more than " + std::to_string(kMaxCells) + " variants");
       for (const auto& p : product)
-        for (const auto& val : scalar_list(kv.second, source, "sweep." + key)) {
+        for (const auto& val : values) {
           Variant v = p;
           v.name += (v.name.empty() ? "" : "-") + shortname + "_" + sanitize(val);
           v.sets.emplace_back(key, val);
@@ -354,10 +378,24 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
     if (scale == 1.0 || !scale_keys.count(key)) return value;
     const auto v = as_number(value);
     if (!v) fail(source, "scale_keys names " + key + " but its value '" + value + "' is not a number");
-    if (*v == std::round(*v))
-      return format_number(static_cast<double>(scaled(static_cast<int64_t>(*v), scale)));
+    if (*v == std::round(*v) && std::fabs(*v) <= kMaxSteps)
+      return format_number(static_cast<double>(scaled(static_cast<int64_t>(*v), scale, source, key)));
+    if (!std::isfinite(*v * scale))
+      fail(source,
+           "scale_keys: " + key + " = " + value + " x --scale " + format_number(scale) + " is not finite");
     return format_number(*v * scale);
   };
+  // Every cell is built below: count them first.
+  double n_cells = 0;
+  for (const auto& algo : algos) {
+    const bool use_variants = !variants.empty() && (variant_algos.empty() || variant_algos.count(algo));
+    n_cells += use_variants ? static_cast<double>(variants.size()) : 1.0;
+  }
+  n_cells *= static_cast<double>(seeds.size()) * static_cast<double>(envs.size()) *
+             static_cast<double>(divisors.size());
+  if (n_cells > kMaxCells)
+    fail(source, "the plan expands to " + format_number(n_cells) + " cells, more than the " +
+                     std::to_string(kMaxCells) + " a plan may have");
 
   std::set<std::string> names;
   for (int64_t seed : seeds)
@@ -375,13 +413,17 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
             c.seed = seed;
             c.variant = var.name;
             c.preset = preset_for(algo, env);
-            c.steps = scaled(base_steps_for(algo) * d, scale);
-            c.eval_every = scaled(base_eval * d, scale);
+            c.steps = scaled(times_divisor(base_steps_for(algo), d, source, "budget.steps"), scale, source,
+                             "budget.steps x d x --scale");
+            c.eval_every = scaled(times_divisor(base_eval, d, source, "budget.eval_every"), scale, source,
+                                  "budget.eval_every x d x --scale");
             c.eval_episodes = eval_episodes;
             const int64_t base_ls = ls_by_algo.count(algo) ? ls_by_algo.at(algo) : ls_all;
             if (base_ls >= 0)
-              c.sets.emplace_back(algo + ".learning_starts",
-                                  std::to_string(scaled(base_ls, scale)));  // x d by the agent
+              c.sets.emplace_back(
+                  algo + ".learning_starts",
+                  std::to_string(scaled(base_ls, scale, source,
+                                        "budget.learning_starts x --scale")));  // x d by the agent
             for (const auto& [k, v] : common) c.sets.emplace_back(k, scale_value(k, v));
             for (const auto& [k, v] : var.sets) c.sets.emplace_back(k, scale_value(k, v));
             for (const auto& o : overrides)
@@ -395,6 +437,15 @@ Plan parse_plan(const std::string& yaml_text, const std::string& source, double 
         }
   check_overrides(overrides, plan.cells, source);
   return plan;
+}
+}  // namespace
+
+Plan parse_plan(const std::string& yaml_text, const std::string& source, double scale) {
+  try {
+    return parse_plan_yaml(yaml_text, source, scale);
+  } catch (const YAML::Exception& e) {  // a node of an unexpected kind that a check above missed
+    fail(source, std::string("malformed plan: ") + e.what());
+  }
 }
 
 Plan load_plan(const std::string& path, double scale) {

@@ -350,12 +350,19 @@ void Trainer::load_checkpoint(const std::string& path) {
   s.train_return_sum = ar.get<double>("trainer/train_return_sum");
   s.best_eval = ar.get<double>("trainer/best_eval");
   s.wall_time_s = ar.get<double>("trainer/wall_time_s");
-  const auto names = nlohmann::json::parse(ar.get_string("trainer/stat_names"));
+  std::vector<std::string> names;  // a JSON list of strings
+  try {
+    const auto j = nlohmann::json::parse(ar.get_string("trainer/stat_names"));
+    if (!j.is_array()) throw CheckpointError("checkpoint '" + path + "': trainer/stat_names is not a list");
+    for (const auto& n : j) names.push_back(n.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw CheckpointError("checkpoint '" + path + "': malformed trainer/stat_names: " + e.what());
+  }
   const auto sums = ar.get_vector<double>("trainer/stat_sums");
   if (names.size() != sums.size())
     throw CheckpointError("checkpoint '" + path + "': inconsistent trainer stats");
   s.stat_sums.clear();
-  for (size_t i = 0; i < sums.size(); ++i) s.stat_sums.emplace_back(names[i].get<std::string>(), sums[i]);
+  for (size_t i = 0; i < sums.size(); ++i) s.stat_sums.emplace_back(names[i], sums[i]);
   s.metrics.load(ar, "trainer/metrics");
   const auto env_state = ar.get_vector<double>("env/state");
   if (s.in_episode) env_.set_state(env_state);

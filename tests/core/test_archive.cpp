@@ -4,7 +4,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -229,6 +231,42 @@ TEST_F(ArchiveFiles, FailedWriteKeepsTheOldFileAndRemovesTheTempFile) {
 
 }  // namespace
 }  // namespace finerl
+
+// Inputs the `checkpoint` fuzz target found (docs/testing.md, "Fuzzing"): a stream state with a spare flag byte
+// other than 0 or 1 (undefined behaviour when read as a bool), and the all-zero generator state, from which
+// normal() never returns.
+TEST(Archive, GetRngRefusesStatesNoStreamCanHave) {
+  finerl::Archive ar;
+  finerl::Rng r(5);
+  r.normal();  // has a spare value
+  ar.put_rng("ok", r);
+  std::string bytes = ar.get_bytes("ok");
+  auto bad = [&](std::string b) {
+    ar.put_bytes("bad", std::move(b));
+    finerl::Rng out(1);
+    try {
+      ar.get_rng("bad", out);
+    } catch (const finerl::CheckpointError& e) {
+      EXPECT_EQ(out.state().s, finerl::Rng(1).state().s);  // unchanged
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string flag = bytes;
+  flag[offsetof(finerl::RngState, has_spare)] = 2;
+  EXPECT_NE(bad(flag).find("'bad' is not a random-stream state (spare flag byte 2"), std::string::npos);
+  std::string zero = bytes;
+  std::fill(zero.begin(), zero.begin() + 32, '\0');
+  EXPECT_NE(bad(zero).find("all-zero generator state"), std::string::npos);
+  std::string spare = bytes;
+  const double nan = std::nan("");
+  std::memcpy(spare.data() + offsetof(finerl::RngState, spare_normal), &nan, sizeof nan);
+  EXPECT_NE(bad(spare).find("non-finite spare normal value"), std::string::npos);
+  EXPECT_NE(bad(bytes.substr(1)).find("has 47 bytes, expected 48"), std::string::npos);
+  finerl::Rng copy;
+  ar.get_rng("ok", copy);
+  EXPECT_EQ(copy.normal(), r.normal());
+}
 
 TEST(ArchiveStreaming, WriteFileProducesExactlyTheSerializedBytes) {
   finerl::Archive ar;

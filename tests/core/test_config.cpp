@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -386,6 +387,40 @@ TEST(Config, FormatDoubleWritesShortestRoundTripTextAndYamlInfinity) {
   EXPECT_EQ(format_double(1e-5), "0.00001");
   EXPECT_EQ(format_double(1e20), "1e+20");
   EXPECT_EQ(format_double(-std::numeric_limits<double>::infinity()), "-.inf");
+}
+
+// Inputs the `config` fuzz target found (docs/testing.md, "Fuzzing"): bytes that are not UTF-8, and
+// a carriage return ending a file, came back changed from the run's config.yaml, and a few lines of YAML aliases
+// stood for a tree of 2^24 settings.
+TEST(Config, ValuesMustBeUtf8Text) {
+  EXPECT_EQ(config_error([] { Config::from_yaml_string("run: {note: \"a\xfft\"}\n"); }),
+            "config key 'run.note': the value is not UTF-8 text (byte 0xff at offset 1)");
+  Config c;
+  EXPECT_EQ(config_error([&] { c.set_assignment("a.b=[x, \xc3]"); }),
+            "config key 'a.b': the value is not UTF-8 text (byte 0xc3 at offset 0)");
+  EXPECT_EQ(config_error([&] { c.set("a.c", "\xed\xa0\x80"); }),  // a UTF-16 surrogate
+            "config key 'a.c': the value is not UTF-8 text (byte 0xed at offset 0)");
+  EXPECT_EQ(
+      config_error([] { Config::from_yaml_string("ps: 200\r"); }),
+      "config key 'ps': the value has the control character 0x0d at offset 3 (values are text: tabs and "
+      "newlines are the only control characters allowed)");
+  EXPECT_EQ(Config::from_yaml_string("a: 1\r\nb: |\r\n  x\r\n").raw("b"), "x\n");  // CRLF files are fine
+  c.set("a.d", "caf\xc3\xa9 \xf0\x9f\x99\x82\tx\ny");
+  const Config back = Config::from_yaml_string(c.to_yaml());
+  EXPECT_EQ(back.raw("a.d"), "caf\xc3\xa9 \xf0\x9f\x99\x82\tx\ny");
+}
+
+TEST(Config, AliasesThatExpandIntoAHugeTreeAreRefused) {
+  std::string yaml = "l0: &l0 {x: 1, y: 2}\n";
+  for (int i = 1; i < 24; ++i) {  // l<i>: &l<i> {p: *l<i-1>, q: *l<i-1>}: 2^24 settings
+    char line[64];
+    std::snprintf(line, sizeof line, "l%d: &l%d {p: *l%d, q: *l%d}\n", i, i, i - 1, i - 1);
+    yaml += line;
+  }
+  EXPECT_EQ(config_error([&] { Config::from_yaml_string(yaml, "big.yaml"); }),
+            "big.yaml: more than 10000 settings (YAML aliases that expand into a huge tree?)");
+  const Config small = Config::from_yaml_string("a: &a {x: 1}\nb: *a\n");  // a plain alias still works
+  EXPECT_EQ(small.raw("b.x"), "1");
 }
 
 }  // namespace

@@ -184,6 +184,43 @@ TEST(Plan, BadPlansNameTheField) {
   EXPECT_THROW(parse_plan(kPlan, "t.yaml", 0.0), ConfigError);
 }
 
+// Inputs the `plan` fuzz target found (docs/testing.md, "Fuzzing"; tests/fuzz/corpus/plan/regress-*.yaml): each
+// was a crash, an undefined integer conversion, a wrapped-around divisor or a plan that never finished parsing.
+TEST(Plan, HugeOrMalformedValuesAreErrorsNotCrashes) {
+  auto msg = [](const std::string& text, double scale = 1.0) {
+    try {
+      parse_plan(text, "bad.yaml", scale);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base = "algos: [sac]\nenvs: [Pendulum]\nbudget: {steps: 1e4, eval_every: 1e3}\n";
+  EXPECT_NE(msg(base + "seeds: 1\nvariants: [1]\n").find("variants[] entry needs a name"), std::string::npos);
+  EXPECT_NE(msg(base + "seeds: 9e15\n").find("seeds (a count) = 9e15 must be a positive integer"),
+            std::string::npos);
+  EXPECT_NE(msg(base + "seeds: 1\ntime_divisors: [4294967297]\n").find("of at most 1000000"),
+            std::string::npos);
+  EXPECT_NE(
+      msg("algos: [a]\nenvs: [b]\nseeds: 1\nbudget: {steps: 9e15, eval_every: 1}\ntime_divisors: [2000]\n")
+          .find("budget.steps x d"),
+      std::string::npos);
+  // An integral value too large for an integer budget scales as a real number (it was an undefined cast).
+  const Plan p = parse_plan(base + "seeds: 1\nscale_keys: [a.b]\nset: {a.b: 1e300}\n", "big.yaml", 0.5);
+  EXPECT_EQ(sets_of(p.cells.at(0)).at("a.b"), "5e+299");
+  std::string sweep = base + "seeds: 1\nsweep: {";
+  for (int i = 0; i < 20; ++i) {  // 4^20 variants
+    sweep += i ? ", k" : "k";
+    sweep += std::to_string(i);
+    sweep += ": [1, 2, 3, 4]";
+  }
+  EXPECT_NE(msg(sweep + "}\n").find("sweep makes more than 10000 variants"), std::string::npos);
+  EXPECT_NE(
+      msg("algos: [a, b, c, d]\nenvs: [e, f, g, h, i]\nseeds: 1000\nbudget: {steps: 1, eval_every: 1}\n")
+          .find("expands to 20000 cells"),
+      std::string::npos);
+}
+
 TEST(Plan, ScaleOutsideItsRangeNamesTheRange) {
   for (double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
     try {

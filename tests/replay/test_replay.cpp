@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -423,6 +424,49 @@ TEST(Replay, LoadIntoDifferentSpecNamesTheMismatch) {
   ReplayBuffer nobeh({20, kObs, kAct, 0});
   EXPECT_THROW(nobeh.load(ar, "replay"), CheckpointError);
   EXPECT_THROW(f.buf.load(ar, "other"), CheckpointError);  // missing keys
+}
+
+// Inputs the `checkpoint` fuzz target found (docs/testing.md, "Fuzzing"): a refused load used to leave the
+// buffer without its arrays (the next push wrote through a null pointer), and a final-obs ring whose owners are
+// not the steps that point at it, or a step count near INT64_MAX, were accepted.
+TEST(Replay, RefusedLoadLeavesTheBufferUnchangedAndUsable) {
+  Fixture f(8);
+  for (int i = 0; i < 11; ++i) f.push(i % 4 == 3, false, i % 3 != 0);
+  Archive good;
+  f.buf.save(good, "replay");
+  auto refused = [&](const std::string& entry, std::string bytes, const std::string& want) {
+    Archive bad = good;
+    bad.put_bytes("replay/" + entry, std::move(bytes));
+    Fixture g(8);
+    for (int i = 0; i < 5; ++i) g.push(i == 2);
+    Archive before, after;
+    g.buf.save(before, "replay");
+    try {
+      g.buf.load(bad, "replay");
+      ADD_FAILURE() << entry << ": accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+    g.buf.save(after, "replay");
+    EXPECT_EQ(after.serialize(), before.serialize()) << entry;
+    for (int i = 0; i < 6; ++i) g.push(i % 2 == 1);  // still a working buffer
+    Rng rng(3);
+    WindowBatch w;
+    g.buf.sample_windows({16, 3}, rng, w);
+    for (int b = 0; b < 16; ++b) check_window(g, w, b, 3);
+  };
+  auto i64 = [](int64_t v) { return std::string(reinterpret_cast<const char*>(&v), sizeof v); };
+  refused("obs", good.get_bytes("replay/obs").substr(4), "'replay/obs' has 60 bytes, expected 64");
+  refused("final_slot", std::string(32, '\x7f'), "has an invalid final-obs slot");
+  auto owners = good.get_vector<int64_t>("replay/final_owner");
+  owners[0] = 1'000'000'000'000;  // a step never pushed
+  refused("final_owner", std::string(reinterpret_cast<const char*>(owners.data()), owners.size() * 8),
+          "not a step pushed so far (11)");
+  owners = good.get_vector<int64_t>("replay/final_owner");
+  std::swap(owners[0], owners[1]);  // each episode end points at the other's final obs
+  refused("final_owner", std::string(reinterpret_cast<const char*>(owners.data()), owners.size() * 8),
+          "has an invalid final-obs slot");
+  refused("total", i64(std::numeric_limits<int64_t>::max()), "inconsistent total");
 }
 
 TEST(Replay, RepeatedSamplingDoesNotReallocate) {

@@ -199,6 +199,33 @@ TEST(Trainer, RejectsCheckpointsOfAnotherAlgorithmOrEnvAndTruncatedFiles) {
   }
 }
 
+// An input the `checkpoint` fuzz target found (docs/testing.md, "Fuzzing"): malformed trainer statistics names
+// escaped load_checkpoint as a JSON library exception instead of a CheckpointError.
+TEST(Trainer, MalformedStatNamesInACheckpointAreACheckpointError) {
+  TempDir d("stat-names");
+  run_to_end(d.str(), 7, 1000);
+  const Archive good = Archive::read_file(d.str() + "/checkpoints/latest.ckpt");
+  for (const char* names : {"]", "{\"a\": 1}", "[1]", "[\"x\"]"}) {
+    Archive bad = good;
+    bad.put_string("trainer/stat_names", names);
+    bad.put_vector<double>("trainer/stat_sums", {1.0});
+    const std::string path = d.str() + "/bad.ckpt";
+    bad.write_file(path);
+    RunSetup s(d.str());
+    Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+    if (std::string(names) == "[\"x\"]") {
+      EXPECT_NO_THROW(t.load_checkpoint(path));  // well-formed: one statistic, one sum
+      continue;
+    }
+    try {
+      t.load_checkpoint(path);
+      ADD_FAILURE() << names << ": accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find("trainer/stat_names"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Trainer, EvaluationNeverDisturbsTraining) {
   TempDir a("eval-on"), b("eval-off");
   RunSetup on(a.str());

@@ -69,7 +69,10 @@ class Archive {
   std::string get_string(const std::string& key) const { return get_bytes(key); }
 
   void put_rng(const std::string& key, const Rng& rng) { put(key, rng.state()); }
-  void get_rng(const std::string& key, Rng& rng) const { rng.set_state(get<RngState>(key)); }
+  // CheckpointError naming the entry unless it is a state a stream can have: the spare flag 0 or 1, a finite
+  // spare value when it is set, and not the all-zero generator state (seeding never makes it, and from it the
+  // generator returns only 0, so normal() and geometric() would never return).
+  void get_rng(const std::string& key, Rng& rng) const;
 
   // Serialisation. write_file is atomic: it writes `path + ".tmp"`, fsyncs, then renames over `path`.
   std::string serialize() const;

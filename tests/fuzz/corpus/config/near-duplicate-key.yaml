@@ -1,0 +1,3 @@
+train:
+  steps: 100
+  steps: 200

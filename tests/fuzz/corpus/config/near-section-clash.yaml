@@ -1,0 +1,2 @@
+train: 5
+train.steps: 6

@@ -1,0 +1,3 @@
+train:
+  steps: 0 te00 s
+ps: 200

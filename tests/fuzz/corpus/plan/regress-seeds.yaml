@@ -1,0 +1,4 @@
+algos: [sac]
+envs: [Pendulum]
+budget: {steps: 1e4, eval_every: 1e3}
+seeds: 9e15
