@@ -121,6 +121,36 @@ CellState inspect_cell(const std::string& run_dir, int64_t expected_steps) {
   return CellState::restart;
 }
 
+RunStatus read_run_status(const std::string& run_dir) {
+  RunStatus r;
+  std::error_code ec;
+  r.exists = fs::is_directory(run_dir, ec);
+  if (!r.exists) return r;
+  r.checkpoint = fs::exists(fs::path(run_dir) / "checkpoints" / "latest.ckpt", ec);
+  std::ifstream in(fs::path(run_dir) / "status.json");
+  if (!in) return r;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    r.state = j.value("state", "");
+    r.error = j.value("error", "");
+    r.signal = j.value("signal", "");
+    r.env_step = j.value("env_step", int64_t{-1});
+    r.total_steps = j.value("total_steps", int64_t{-1});
+  } catch (const nlohmann::json::exception&) {
+    r.state.clear();  // torn: the caller decides from the checkpoint
+  }
+  return r;
+}
+
+bool cell_lock_held(const std::string& out_dir, const std::string& cell_name) {
+  const std::string path = (fs::path(out_dir) / ".grid" / (cell_name + ".lock")).string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;  // never run by a grid
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  return held;
+}
+
 int available_cores() {
   cpu_set_t set;
   CPU_ZERO(&set);
@@ -149,10 +179,12 @@ GridSummary run_grid(const Plan& plan, const std::vector<int>& cells, const Grid
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
+  // SIGUSR1: what a Slurm batch script passes on ahead of the time limit (docs/cluster.md).
   struct sigaction old_int {
-  }, old_term{};
+  }, old_term{}, old_usr1{};
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
+  sigaction(SIGUSR1, &sa, &old_usr1);
   g_signal = 0;
 
   GridSummary sum;
@@ -178,7 +210,14 @@ GridSummary run_grid(const Plan& plan, const std::vector<int>& cells, const Grid
       const std::string lock_path = (meta / (c.name + ".lock")).string();
       const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT, 0644);
       if (fd < 0) throw IoError("grid: cannot open " + lock_path + ": " + std::strerror(errno));
-      if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      // A few tries: `finerl grid --status` takes the lock shared for an instant to see whether a cell runs,
+      // which must not make a starting grid skip the cell as busy.
+      bool locked = false;
+      for (int attempt = 0; attempt < 3 && !locked; ++attempt) {
+        if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        locked = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+      }
+      if (!locked) {
         std::printf("[grid] busy     %s (another grid process runs it)\n", c.name.c_str());
         ::close(fd);
         ++sum.busy;
@@ -227,7 +266,9 @@ GridSummary run_grid(const Plan& plan, const std::vector<int>& cells, const Grid
     if (code == 0) {
       ++sum.finished;
       std::printf("[grid] finished %s in %.1f s\n", r.cell->name.c_str(), secs);
-    } else if (code == 130 || (g_signal && (code == 128 + SIGINT || code == 128 + SIGTERM))) {
+    } else if (code == 130 ||
+               (g_signal && (code == 128 + SIGINT || code == 128 + SIGTERM || code == 128 + SIGUSR1))) {
+      // 128 + signal: the signal reached the child before it had installed its handlers (still starting)
       ++sum.interrupted;
       std::printf("[grid] stopped  %s after %.1f s (resumable)\n", r.cell->name.c_str(), secs);
     } else {
@@ -240,6 +281,7 @@ GridSummary run_grid(const Plan& plan, const std::vector<int>& cells, const Grid
   sum.signalled = g_signal != 0;
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
+  sigaction(SIGUSR1, &old_usr1, nullptr);
   std::printf("[grid] %d finished now, %d already done, %d failed, %d busy, %d stopped\n", sum.finished,
               sum.skipped, sum.failed, sum.busy, sum.interrupted);
   std::fflush(stdout);

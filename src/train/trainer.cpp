@@ -1,6 +1,7 @@
 #include "finerl/train/trainer.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -43,9 +44,9 @@ int64_t abort_at_step() {
   return v ? std::atoll(v) : -1;
 }
 
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_stop_signal(int) {
-  g_stop = 1;
+volatile std::sig_atomic_t g_stop = 0;  // the signal number; 0: no stop requested
+extern "C" void on_stop_signal(int sig) {
+  g_stop = sig;
 }
 
 void accumulate(std::vector<std::pair<std::string, double>>& sums, const UpdateStats& s) {
@@ -91,11 +92,30 @@ bool is_loss(const std::string& name) {
 }  // namespace
 
 void install_signal_handlers() {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  // SA_RESTART: a signal arriving during a write of the run folder must not fail that write with EINTR.
+  sa.sa_flags = SA_RESTART;
+  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaction(sig, &sa, nullptr);
 }
 bool stop_requested() {
   return g_stop != 0;
+}
+int stop_signal() {
+  return static_cast<int>(g_stop);
+}
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGUSR1:
+      return "SIGUSR1";
+    default:
+      return "signal " + std::to_string(sig);
+  }
 }
 void clear_stop_request() {
   g_stop = 0;
@@ -377,7 +397,7 @@ void Trainer::write_checkpoint() {
   write_status(state_.env_step >= opts_.total_steps ? "finished" : "running");
 }
 
-void Trainer::write_status(const std::string& st, const std::string& error) const {
+void Trainer::write_status(const std::string& st, const std::string& error, int signal) const {
   if (opts_.out_dir.empty()) return;
   nlohmann::ordered_json j = {{"state", st},
                               {"env_step", state_.env_step},
@@ -385,6 +405,7 @@ void Trainer::write_status(const std::string& st, const std::string& error) cons
                               {"algo", opts_.algo},
                               {"env", opts_.env}};
   if (!error.empty()) j["error"] = error;
+  if (signal != 0) j["signal"] = signal_name(signal);
   write_file_atomic(opts_.out_dir + "/status.json", j.dump(2) + "\n");
 }
 
@@ -474,10 +495,11 @@ TrainOutcome Trainer::run_loop() {
     if (opts_.checkpoint_every > 0 && state_.env_step % opts_.checkpoint_every == 0) write_checkpoint();
     if (stop_requested()) {
       if (tty_) std::fputs("\n", stderr);
+      const int sig = stop_signal();
       write_checkpoint();
-      write_status("interrupted");
-      log_line(fmt::format("interrupted at env step {}; checkpoint written; continue with --resume",
-                           state_.env_step));
+      write_status("interrupted", "", sig);
+      log_line(fmt::format("interrupted{} at env step {}; checkpoint written; continue with --resume",
+                           sig != 0 ? " by " + signal_name(sig) : std::string(), state_.env_step));
       return TrainOutcome::Interrupted;
     }
     show_progress(false);

@@ -288,5 +288,152 @@ TEST(Cli, InterruptedGridResumesToTheSameMetrics) {
   fs::remove_all(ref);
 }
 
+// The first line of `text` that starts with `prefix` ("" if none).
+std::string line_starting(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) return line;
+  return "";
+}
+
+// A directory of stand-ins for Slurm's commands: sbatch records its arguments and answers a job id, squeue prints
+// squeue.out, sacct fails as it does without accounting, scontrol reports MaxArraySize.
+fs::path fake_slurm(const fs::path& dir, const std::string& squeue_out) {
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  auto write = [&](const char* name, const std::string& body) {
+    std::ofstream(bin / name) << "#!/bin/sh\n" << body;
+    fs::permissions(bin / name, fs::perms::owner_all);
+  };
+  write("sbatch", "echo \"$@\" >> " + (dir / "sbatch.args").string() + "\necho 4242\n");
+  std::ofstream(dir / "squeue.out") << squeue_out;
+  write("squeue", "cat " + (dir / "squeue.out").string() + "\n");
+  write("sacct", "echo 'Slurm accounting storage is disabled'\nexit 1\n");
+  write("scontrol", "echo 'MaxArraySize            = 1001'\n");
+  return bin;
+}
+
+TEST(Cli, GridSlurmSubmitsUnfinishedCellsAndRecordsTheJob) {
+  const fs::path dir = temp_dir("slurm_submit"), out = dir / "runs";
+  // Cell 0 finished locally first: it must not be submitted.
+  ASSERT_EQ(sh(kExe + " grid --plan " + plan() + " --cell 0 --out " + out.string()).rc, 0);
+  const fs::path bin = fake_slurm(dir, "");
+  const std::string env = "PATH=" + bin.string() + ":$PATH ";
+  const std::string base = env + kExe + " grid --plan " + plan() + " --out " + out.string();
+  const Result dry = sh(base + " --backend slurm --time 1:00:00 --dry-run");
+  ASSERT_EQ(dry.rc, 0) << dry.out;
+  EXPECT_NE(dry.out.find("1 done, 0 queued or running in Slurm, 0 failed, 0 busy, 3 to submit"),
+            std::string::npos)
+      << dry.out;
+  EXPECT_NE(dry.out.find("--dry-run: not submitted"), std::string::npos) << dry.out;
+  EXPECT_FALSE(fs::exists(dir / "sbatch.args"));
+  EXPECT_FALSE(fs::exists(out / ".grid" / "slurm.json"));
+
+  const Result sub =
+      sh(base + " --backend slurm --time 1:00:00 --mem 2G --max-parallel 2 --requeue --partition cpu");
+  ASSERT_EQ(sub.rc, 0) << sub.out;
+  EXPECT_NE(sub.out.find("submitted job 4242: 3 cells (array 1-3)"), std::string::npos) << sub.out;
+  const std::string script = slurp(out / ".grid" / "slurm" / "submit-1.sbatch");
+  EXPECT_NE(script.find("#SBATCH --array=1-3%2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --partition=cpu\n"), std::string::npos) << script;
+  EXPECT_NE(script.find(" grid --plan " + fs::absolute(plan()).lexically_normal().string() + " --out " +
+                        fs::absolute(out).lexically_normal().string() + " --cell \"$cell\" --threads 1 &"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(slurp(dir / "sbatch.args").find("--parsable " + (out / ".grid/slurm/submit-1.sbatch").string()),
+            std::string::npos);
+  const std::string record = slurp(out / ".grid" / "slurm.json");
+  EXPECT_NE(record.find("\"job_id\": \"4242\""), std::string::npos) << record;
+  EXPECT_NE(record.find("\"time\": \"1:00:00\""), std::string::npos) << record;
+
+  // Slurm runs cell 1, queues 2 and 3: --status says so, and a resubmission finds nothing to submit.
+  std::ofstream(dir / "squeue.out") << "4242_1|RUNNING|None\n4242_[2-3%2]|PENDING|JobArrayTaskLimit\n";
+  const Result st = sh(base + " --status");
+  ASSERT_EQ(st.rc, 0) << st.out;
+  EXPECT_NE(st.out.find("# 1 done, 1 running, 2 pending, 0 stopped, 0 failed, 0 new"), std::string::npos)
+      << st.out;
+  const std::string line3 = line_starting(st.out, "3 ");
+  EXPECT_NE(line3.find("pending"), std::string::npos) << st.out;
+  EXPECT_NE(line3.find("4242_3"), std::string::npos) << st.out;
+  EXPECT_NE(line3.find("JobArrayTaskLimit"), std::string::npos) << st.out;
+  EXPECT_NE(st.out.find("# note: sacct is unavailable (Slurm accounting storage is disabled)"),
+            std::string::npos)
+      << st.out;
+  const Result again = sh(base + " --resubmit");
+  ASSERT_EQ(again.rc, 0) << again.out;
+  EXPECT_NE(again.out.find("nothing to submit"), std::string::npos) << again.out;
+
+  // The tasks ended without running the cells (squeue forgets them): --resubmit submits all three again, with the
+  // recorded options and a new --time.
+  std::ofstream(dir / "squeue.out") << "";
+  const Result re = sh(base + " --resubmit --time 2:00:00");
+  ASSERT_EQ(re.rc, 0) << re.out;
+  EXPECT_NE(re.out.find("3 cells (array 1-3)"), std::string::npos) << re.out;
+  const std::string script2 = slurp(out / ".grid" / "slurm" / "submit-2.sbatch");
+  EXPECT_NE(script2.find("#SBATCH --time=2:00:00\n"), std::string::npos) << script2;
+  EXPECT_NE(script2.find("#SBATCH --mem=2G\n"), std::string::npos) << script2;
+  EXPECT_NE(script2.find("#SBATCH --requeue\n"), std::string::npos) << script2;
+  const Result st2 = sh(base + " --status");
+  EXPECT_NE(st2.out.find("# 1 done, 0 running, 0 pending, 0 stopped, 0 failed, 3 new"), std::string::npos)
+      << st2.out;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, GridSlurmFlagsAreCheckedWithClearMessages) {
+  const fs::path dir = temp_dir("slurm_flags"), out = dir / "runs";
+  const std::string base = kExe + " grid --plan " + plan() + " --out " + out.string();
+  const std::pair<std::string, std::string> cases[] = {
+      {" --backend slurm --time 1:60:00 --dry-run", "--time '1:60:00' has minutes or seconds >= 60"},
+      {" --backend slurm --mem 4GB --dry-run", "--mem '4GB' is not a memory size"},
+      {" --backend slurm --jobs 2 --dry-run", "--jobs is the local backend's parallelism"},
+      {" --partition cpu", "--partition applies to --backend slurm"},
+      {" --backend slurm --time 0:01:00 --signal-before 60 --dry-run", "--signal-before 60 is out of range"},
+      {" --backend slurm --threads 2 --cpus-per-task 1 --dry-run",
+       "--threads 2 and --cpus-per-task 1 differ"},
+      {" --backend slurm --sbatch-arg=account --dry-run", "--sbatch-arg 'account' is not an sbatch option"},
+      {" --backend pbs", "--backend"},
+      {" --resubmit", "--resubmit: " + (out / ".grid" / "slurm.json").string() + " does not exist"},
+      {" --status --backend slurm", "--status only reports"}};
+  for (const auto& [flags, message] : cases) {
+    const Result r = sh(base + flags);
+    EXPECT_EQ(r.rc, 2) << flags << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << flags << "\n" << r.out;
+  }
+  // No sbatch on PATH: said so, nothing recorded.
+  const Result none = sh("PATH=/nonexistent " + base + " --backend slurm");
+  EXPECT_EQ(none.rc, 1) << none.out;
+  EXPECT_NE(none.out.find("sbatch not found on PATH"), std::string::npos) << none.out;
+  EXPECT_FALSE(fs::exists(out / ".grid" / "slurm.json"));
+  const Result help = sh(kExe + " grid --help");
+  for (const char* f :
+       {"--backend", "--partition", "--time", "--cpus-per-task", "--mem", "--max-parallel", "--sbatch-arg",
+        "--requeue", "--resubmit", "--status", "--signal-before", "docs/cluster.md"})
+    EXPECT_NE(help.out.find(f), std::string::npos) << f;
+  fs::remove_all(dir);
+}
+
+// --status for the local backend: the run folders and the locks.
+TEST(Cli, GridStatusOfALocalGrid) {
+  const fs::path out = temp_dir("status_local");
+  ASSERT_EQ(sh(kExe + " grid --plan " + plan() + " --cell 0 --cell 2 --out " + out.string()).rc, 0);
+  // Cell 1 stopped by a signal (as the trainer leaves it), cell 2's status says failed.
+  fs::create_directories(out / "Pendulum-d2-random-s0" / "checkpoints");
+  std::ofstream(out / "Pendulum-d2-random-s0" / "checkpoints" / "latest.ckpt") << "x";
+  std::ofstream(out / "Pendulum-d2-random-s0" / "status.json")
+      << R"({"state": "interrupted", "env_step": 1500, "total_steps": 4000, "signal": "SIGTERM"})";
+  std::ofstream(out / "Pendulum-d1-random-s1" / "status.json")
+      << R"({"state": "failed", "env_step": 7, "total_steps": 2000, "error": "disk full"})";
+  const Result r = sh(kExe + " grid --plan " + plan() + " --out " + out.string() + " --status");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("backend local"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("# 1 done, 0 running, 0 pending, 1 stopped, 1 failed, 1 new"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("stopped by SIGTERM at env step 1500 with a checkpoint"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("disk full at env step 7"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2000/2000"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("note:"), std::string::npos) << r.out;
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace finerl

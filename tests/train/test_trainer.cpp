@@ -25,17 +25,19 @@ using finerl::test::TempDir;
 
 namespace {
 
-// Wraps the random agent; raises SIGINT inside its n-th update (as a user pressing Ctrl-C would, mid-run).
+// Wraps the random agent; raises a signal inside its n-th update (as a user pressing Ctrl-C would, mid-run, or
+// Slurm signalling a job before its time limit).
 class InterruptingAgent final : public Agent {
  public:
-  InterruptingAgent(Agent& inner, int64_t interrupt_at_update) : inner_(inner), at_(interrupt_at_update) {}
+  InterruptingAgent(Agent& inner, int64_t interrupt_at_update, int sig = SIGINT)
+      : inner_(inner), at_(interrupt_at_update), sig_(sig) {}
   std::string name() const override { return inner_.name(); }
   UpdateSchedule schedule() const override { return inner_.schedule(); }
   void act(std::span<const float> o, bool e, std::span<float> a) override { inner_.act(o, e, a); }
   void observe(const Transition& t) override { inner_.observe(t); }
   void on_episode_start() override { inner_.on_episode_start(); }
   UpdateStats update() override {
-    if (++count_ == at_) std::raise(SIGINT);
+    if (++count_ == at_) std::raise(sig_);
     return inner_.update();
   }
   void save(Archive& ar) const override { inner_.save(ar); }
@@ -46,6 +48,7 @@ class InterruptingAgent final : public Agent {
  private:
   Agent& inner_;
   int64_t at_, count_ = 0;
+  int sig_;
 };
 
 struct RunSetup {
@@ -135,6 +138,43 @@ TEST(Trainer, ResumeAfterSigintEqualsUninterruptedRun) {
   EXPECT_EQ(t.state().env_step, 1696);
   EXPECT_EQ(t.run(), TrainOutcome::Finished);
   EXPECT_EQ(strip_wall_clock(read_file(b.path / "metrics.csv")), reference);
+}
+
+// SIGTERM (kill, scancel, a preemption, the time limit) and SIGUSR1 (what a Slurm batch script asks for ahead of
+// the time limit) stop the run like Ctrl-C: the step finishes, a checkpoint of that step is written between two
+// checkpoint_every checkpoints, status.json names the signal, and the resumed run writes the same metrics.
+TEST(Trainer, ResumeAfterSigtermOrSigusr1EqualsUninterruptedRun) {
+  TempDir a("term-a");
+  const auto reference = strip_wall_clock(run_to_end(a.str()));
+  for (const int sig : {SIGTERM, SIGUSR1}) {
+    TempDir b("term-b-" + std::to_string(sig));
+    {
+      RunSetup s(b.str());
+      InterruptingAgent agent(s.agent, 400, sig);  // update 400 at env step 500 + 399 * 4 = 2096
+      Trainer t(*s.env, *s.eval_env, agent, s.opts);
+      install_signal_handlers();
+      EXPECT_EQ(t.run(), TrainOutcome::Interrupted);
+      EXPECT_EQ(stop_signal(), sig);
+      clear_stop_request();
+      EXPECT_FALSE(stop_requested());
+      EXPECT_EQ(t.state().env_step, 2096);
+      const auto status = nlohmann::json::parse(read_file(b.path / "status.json"));
+      EXPECT_EQ(status.value("state", ""), "interrupted");
+      EXPECT_EQ(status.value("signal", ""), signal_name(sig));
+      EXPECT_EQ(status.value("env_step", 0), 2096);
+      EXPECT_FALSE(std::filesystem::exists(b.path / "checkpoints" / "latest.ckpt.tmp"));
+      EXPECT_NE(
+          read_file(b.path / "log.txt").find("interrupted by " + signal_name(sig) + " at env step 2096"),
+          std::string::npos);
+    }
+    RunSetup s(b.str());
+    Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+    t.load_checkpoint(b.str() + "/checkpoints/latest.ckpt");
+    EXPECT_EQ(t.state().env_step, 2096);  // the signal's checkpoint, not the one of step 2000
+    EXPECT_EQ(t.run(), TrainOutcome::Finished);
+    EXPECT_EQ(strip_wall_clock(read_file(b.path / "metrics.csv")), reference) << signal_name(sig);
+  }
+  EXPECT_EQ(signal_name(SIGHUP), "signal " + std::to_string(SIGHUP));
 }
 
 TEST(Trainer, ResumeAfterKillBetweenCheckpointsEqualsUninterruptedRun) {

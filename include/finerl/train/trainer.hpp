@@ -2,7 +2,7 @@
 // The Trainer: runs an agent on an env for a budget of env steps with the papers' evaluation protocol
 // (deterministic test episodes on a separate env instance at step 0 and every `eval_every` steps, or after
 // every `eval_every_episodes`-th training episode), writes the run folder (docs/usage.md, "The run folder"),
-// checkpoints atomically every `checkpoint_every` steps and on SIGINT/SIGTERM, and resumes exactly:
+// checkpoints atomically every `checkpoint_every` steps and on SIGINT/SIGTERM/SIGUSR1, and resumes exactly:
 // everything the loop mutates lives in TrainerState, which the checkpoint serialises whole together with the
 // agent's and the env's state, so a resumed run writes the same metrics as an uninterrupted one.
 #include <cstdint>
@@ -86,7 +86,7 @@ class Trainer {
   void warn_large_losses(const MetricRow& row) const;
   void record_row();
   void write_checkpoint();
-  void write_status(const std::string& state, const std::string& error = "") const;
+  void write_status(const std::string& state, const std::string& error = "", int signal = 0) const;
   void mark_failed(const std::string& error) noexcept;
   void log_line(const std::string& line) const;    // log.txt and stderr (unless progress is none)
   void append_log(const std::string& line) const;  // log.txt only
@@ -106,9 +106,17 @@ class Trainer {
   bool tty_ = false;
 };
 
-// SIGINT/SIGTERM set a flag the trainer polls every step (it then checkpoints and returns Interrupted).
+// SIGINT, SIGTERM and SIGUSR1 set a flag (a sig_atomic_t: the handler does nothing else) that the trainer polls
+// after every env step: it finishes that step (and an evaluation or checkpoint due at it), writes
+// checkpoints/latest.ckpt atomically, marks status.json "interrupted" with the signal's name, and returns
+// Interrupted; `finerl train` then exits with kStopExitCode. SIGTERM is what `kill`, Slurm's scancel, a
+// preemption and the time limit send; SIGUSR1 is what a batch script asks Slurm for ahead of the time limit
+// (`--signal`), so that the checkpoint is written before the SIGTERM/SIGKILL of the limit.
+inline constexpr int kStopExitCode = 130;
 void install_signal_handlers();
 bool stop_requested();
+int stop_signal();                 // the signal that requested the stop (the last one, if several), 0 if none
+std::string signal_name(int sig);  // "SIGINT", "SIGTERM", "SIGUSR1"; "signal N" for others
 void clear_stop_request();
 
 }  // namespace finerl
