@@ -194,6 +194,14 @@ void SubgoalThreshold::load(const Archive& ar, const std::string& prefix) {
                               std::to_string(i) + "] = " + format_double(v) +
                               " is not a threshold >= 0 (corrupt checkpoint)");
     }
+  for (size_t i = 0; i < fifo_.size(); ++i) {
+    float v;
+    std::memcpy(&v, fifo.data() + i * sizeof(float), sizeof(float));
+    if (!std::isfinite(v))  // push() never stores one; recompute() would hand it to the quantile
+      throw CheckpointError("SRD checkpoint entry '" + key(prefix, "fifo") + "'[" + std::to_string(i) +
+                            "] = " + format_double(v) +
+                            " is not a finite subgoal error (corrupt checkpoint)");
+  }
   ar.get_into(key(prefix, "fifo"), std::span<float>(fifo_));
   ar.get_into(key(prefix, "eps_key"), std::span<double>(eps_key_));
   ar.get_into(key(prefix, "eps_dim"), std::span<double>(eps_dim_));

@@ -162,8 +162,16 @@ RunData load_run(const std::string& dir) {
   }
   r.algo = config_value(r, "run.algo", cfg_path);
   r.env = config_value(r, "run.env", cfg_path);
-  r.time_divisor = static_cast<int>(to_double(config_value(r, "env.time_divisor", cfg_path)));
-  r.seed = static_cast<int64_t>(to_double(config_value(r, "run.seed", cfg_path)));
+  // Integers read back from text: checked before the cast (a hand-edited 1e300 must not be undefined behaviour).
+  auto integer = [&](const char* name, double lo, double hi) {
+    const double v = to_double(config_value(r, name, cfg_path));
+    if (!(v >= lo && v <= hi && v == std::floor(v)))
+      throw IoError(cfg_path + ": " + name + " = " + config_value(r, name, cfg_path) +
+                    " is not an integer in [" + format_double(lo) + ", " + format_double(hi) + "]");
+    return v;
+  };
+  r.time_divisor = static_cast<int>(integer("env.time_divisor", 1, 1e6));
+  r.seed = static_cast<int64_t>(integer("run.seed", -9.2e18, 9.2e18));
 
   const std::string csv_path = (fs::path(dir) / "metrics.csv").string();
   std::ifstream in(csv_path);
@@ -367,6 +375,10 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
           if (step_lists.back()[i] > 0 && std::isfinite(phys[i])) g.dt = phys[i] / step_lists.back()[i];
       }
       g.delta = most_common_interval(step_lists);
+      // The grid follows the runs' evaluation interval, but a file whose steps are far apart relative to it
+      // (hand-edited, or torn) must not ask for billions of points: it gets a coarser grid.
+      if (g.delta > 0 && last / g.delta > static_cast<double>(kMaxGridPoints - 1))
+        g.delta = std::ceil(last / static_cast<double>(kMaxGridPoints - 1));
       const size_t n_points = g.delta > 0 ? static_cast<size_t>(std::ceil(last / g.delta - 1e-9)) + 1 : 1;
       for (size_t k = 0; k < n_points; ++k) g.steps.push_back(static_cast<double>(k) * g.delta);
       std::vector<std::vector<double>> curves, success_curves;

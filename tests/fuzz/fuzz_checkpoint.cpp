@@ -106,16 +106,6 @@ void load_threshold(const Archive& ar) {
     return;
   }
   for (double e : th.per_dimension()) check(std::isfinite(e) && e >= 0, "a loaded SRD threshold is not >= 0");
-  // Known gap, reported to the owners of src/hrl/: load() does not check the FIFO's errors, and a NaN among
-  // them makes the next recomputing push() throw std::invalid_argument (quantile_linear). Until load()
-  // refuses such a FIFO, push() is not exercised on one (tests/fuzz/corpus/checkpoint/srd-nan-fifo.ckpt holds
-  // the input).
-  const std::string& fifo = ar.get_bytes("srd/fifo");
-  for (size_t i = 0; i + sizeof(float) <= fifo.size(); i += sizeof(float)) {
-    float v;
-    std::memcpy(&v, fifo.data() + i, sizeof v);
-    if (std::isnan(v)) return;
-  }
   const std::array<float, 3> goal{0.5f, -0.25f, 1.0f}, achieved{0.4f, -0.2f, 0.75f};
   for (int i = 0; i < 3; ++i) {
     th.push(goal, achieved);

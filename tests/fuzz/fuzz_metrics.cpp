@@ -1,9 +1,10 @@
 // libFuzzer target `metrics`: the run-folder reader of `finerl report` (load_run, src/train/report_data.cpp;
-// docs/report.md) on a fuzzed metrics.csv and status.json. The input is metrics.csv, optionally followed by a
-// NUL byte and status.json. Each input is read twice: from a run whose config.yaml records train.steps, and
-// from one whose config.yaml does not (total_steps then comes from status.json or the last row). The per-run
-// readers of the report (columns, final success, the distance histogram, resampling onto a fixed grid) then
-// run on what was read.
+// docs/report.md) on a fuzzed metrics.csv, status.json and config.yaml. The input is metrics.csv, optionally
+// followed by a NUL byte and status.json, and another NUL byte and config.yaml. Each input is read from a run
+// whose config.yaml records train.steps, from one whose config.yaml does not (total_steps then comes from
+// status.json or the last row), and, when the input has one, from a run with the input's config.yaml. The
+// per-run readers of the report (columns, final success, the distance histogram, resampling onto a fixed grid)
+// and the group analysis (analyse_runs: step grid, curves, tables) then run on what was read.
 #include <unistd.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "finerl/train/report.hpp"
 #include "fuzz_common.hpp"
@@ -28,11 +30,13 @@ void write(const fs::path& p, std::string_view text) {
 }
 
 struct RunDirs {
-  fs::path root, with_steps, without_steps;
+  fs::path root, with_steps, without_steps, own_config;
   RunDirs() {
     root = fs::temp_directory_path() / ("finerl-fuzz-metrics-" + std::to_string(::getpid()));
     with_steps = root / "with-steps";
     without_steps = root / "without-steps";
+    own_config = root / "own-config";
+    fs::create_directories(own_config);
     fs::create_directories(with_steps);
     fs::create_directories(without_steps);
     const std::string common =
@@ -65,6 +69,10 @@ void read_run(const fs::path& dir, std::string_view csv, std::string_view status
   check(curve.size() == 31, "resample: wrong number of points");
   finerl::aulc(curve);
   finerl::stat_of(curve);
+  std::vector<finerl::GroupResult> groups;
+  if (!documented("analyse_runs", [&] { groups = finerl::analyse_runs({run}); })) return;
+  check(groups.size() == 1, "analyse_runs: one run must make one group");
+  check(groups[0].steps.size() <= finerl::kMaxGridPoints, "analyse_runs: step grid over kMaxGridPoints");
 }
 
 }  // namespace
@@ -74,9 +82,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view input = finerl::fuzz::as_text(data, size);
   const size_t nul = input.find('\0');
   const std::string_view csv = input.substr(0, nul);
-  const std::string_view status = nul == std::string_view::npos ? std::string_view() : input.substr(nul + 1);
   const bool has_status = nul != std::string_view::npos;
+  std::string_view status = has_status ? input.substr(nul + 1) : std::string_view();
+  const size_t nul2 = status.find('\0');
+  const bool has_config = nul2 != std::string_view::npos;
+  const std::string_view config = has_config ? status.substr(nul2 + 1) : std::string_view();
+  status = status.substr(0, nul2);
   read_run(dirs.with_steps, csv, status, has_status);
   read_run(dirs.without_steps, csv, status, has_status);
+  if (has_config) {
+    write(dirs.own_config / "config.yaml", config);
+    read_run(dirs.own_config, csv, status, has_status);
+  }
   return 0;
 }

@@ -626,6 +626,38 @@ TEST(Report, BadRunFoldersAreNamed) {
     EXPECT_NE(std::string(e.what()).find("run.env"), std::string::npos) << e.what();
   }
   EXPECT_THROW(find_runs({(root / "nope").string()}), IoError);
+  // Integers of a hand-edited config.yaml are range-checked before the cast.
+  for (const auto& [field, value] :
+       std::vector<std::pair<std::string, std::string>>{{"env.time_divisor", "1e300"},
+                                                        {"env.time_divisor", "0"},
+                                                        {"env.time_divisor", "2.5"},
+                                                        {"run.seed", "1e300"},
+                                                        {"run.seed", "nan"}}) {
+    const bool d = field == "env.time_divisor";
+    std::ofstream(root / "empty" / "config.yaml")
+        << "run:\n  algo: acer\n  env: Pendulum\n  seed: " << (d ? "0" : value)
+        << "\nenv:\n  time_divisor: " << (d ? value : "1") << "\n";
+    try {
+      load_run((root / "empty").string());
+      ADD_FAILURE() << field << " = " << value << " accepted";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(field + " = " + value + " is not an integer in ["),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  fs::remove_all(root);
+}
+
+TEST(Report, FarApartStepsGetACoarserGridNotBillionsOfPoints) {
+  const fs::path root = temp_dir("far");
+  make_run(root / "run", "acer", "Pendulum", 1, 0, {{0, -1}, {1, -1}, {2, -1}, {1e15, -0.5}});
+  const auto groups = analyse_runs({load_run((root / "run").string())});
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_LE(groups[0].steps.size(), kMaxGridPoints);
+  EXPECT_GT(groups[0].steps.size(), kMaxGridPoints / 2);
+  EXPECT_GE(groups[0].steps.back(), 1e15);
+  EXPECT_DOUBLE_EQ(groups[0].final_return.mean, -0.5);
   fs::remove_all(root);
 }
 

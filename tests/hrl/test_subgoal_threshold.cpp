@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <span>
 #include <string>
@@ -287,6 +288,12 @@ TEST(SubgoalThreshold, CheckpointOfAnotherConfigurationIsRefusedNamingTheEntry) 
   bad.put_vector<double>("srd/eps_key", {0.1, std::nan("")});
   m = refused(SubgoalThreshold(platforms_layout(), {0.05, 0.2}, asrd(5, 0.25)), bad);
   EXPECT_NE(m.find("'srd/eps_key'[1] = .nan"), std::string::npos) << m;
+  bad = ar;
+  std::vector<float> fifo(20, 0.1f);
+  fifo[13] = std::numeric_limits<float>::infinity();  // recompute() would hand it to the quantile
+  bad.put_vector<float>("srd/fifo", fifo);
+  m = refused(SubgoalThreshold(platforms_layout(), {0.05, 0.2}, asrd(5, 0.25)), bad);
+  EXPECT_NE(m.find("'srd/fifo'[13] = .inf is not a finite subgoal error"), std::string::npos) << m;
 }
 
 TEST(SubgoalThreshold, NoAllocationAfterConstruction) {

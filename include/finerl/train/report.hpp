@@ -9,9 +9,9 @@
 //    d) bucket, the variant names the fewest needed to tell the bucket's groups apart (the preset first, then
 //    the keys with the most values), e.g. "e0=2, t_e=3e4"; config_diff lists all of them.
 //  * Step grid of a group: g_k = k * delta, delta = the most common interval between evaluations. The value
-//  of a
-//    run at g_k is its last evaluation with env_step in (g_k - delta, g_k] (an evaluation at step x lands on
-//    ceil(x / delta) * delta, as in visualise.py); missing (NaN) if there is none.
+//    of a run at g_k is its last evaluation with env_step in (g_k - delta, g_k] (an evaluation at step x lands on
+//    ceil(x / delta) * delta, as in visualise.py); missing (NaN) if there is none. A grid is at most
+//    kMaxGridPoints long: runs whose steps span more intervals get a coarser delta (the span / (max - 1)).
 //  * Curve: mean and population std (ddof = 0, numpy's nanstd) over the runs present at each grid point.
 //  * Final result: mean +- std over runs of the value at the group's last grid point (runs that reach it).
 //  * AULC of a run: mean over consecutive grid pairs of the trapezoid (v_k + v_{k+1}) / 2 (pairs with both
@@ -69,6 +69,7 @@ double final_success(const RunData& run);
 // dist_hist_00 .. dist_hist_17 of a hierarchy's metrics.csv): bin 0 = [0, 2^-8), bin k = [2^(k-9), 2^(k-8))
 // for k = 1 .. 16, bin 17 = [2^8, inf).
 constexpr int kDistBins = 18;
+constexpr size_t kMaxGridPoints = 100000;  // step-grid points per group (see the top)
 using DistCounts = std::array<double, kDistBins>;
 std::string dist_bin_column(int k);  // "dist_hist_07"
 std::string dist_bin_label(int k);   // "[2^-2, 2^-1)", "[0, 2^-8)", "[2^8, inf)"
