@@ -21,31 +21,6 @@ struct TrainArgs {
   bool force = false;
 };
 
-// Creates the run folder; fails clearly (and before anything else is written) if it cannot.
-void prepare_out_dir(const fs::path& dir, bool force) {
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir))
-      throw UsageError("--out '" + dir.string() + "' exists and is not a directory");
-    if (holds_run(dir.string())) {
-      if (!force)
-        throw UsageError("output directory '" + dir.string() + "' already holds a run; use --resume " +
-                         dir.string() + " to continue it or --force to replace it");
-      clear_run(dir.string());
-    } else if (!fs::is_empty(dir) && !force) {
-      throw UsageError("output directory '" + dir.string() + "' is not empty; use --force to write into it");
-    }
-  }
-  fs::create_directories(dir / "checkpoints", ec);
-  if (ec) throw IoError("cannot create output directory '" + dir.string() + "': " + ec.message());
-  const fs::path probe = dir / ".write_test";
-  {
-    std::ofstream f(probe);
-    if (!f || !(f << "x")) throw IoError("output directory '" + dir.string() + "' is not writable");
-  }
-  fs::remove(probe, ec);
-}
-
 int run_train(const TrainArgs& a) {
   install_signal_handlers();  // first: a Ctrl-C during setup stops the run at its first step, with a
                               // checkpoint

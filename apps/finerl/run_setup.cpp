@@ -1,17 +1,19 @@
 #include "run_setup.hpp"
 
 #include <filesystem>
+#include <fstream>
 
 #include "finerl/algo/presets.hpp"
 #include "finerl/algo/registry.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/env/registry.hpp"
 #include "finerl/nn/threads.hpp"
+#include "finerl/train/run_folder.hpp"
 #include "finerl/train/run_identity.hpp"
 
 namespace finerl::cli {
 
-RunParts build_run(Config& cfg) {
+RunParts build_run(Config& cfg, const EnvMaker& make) {
   RunParts p;
   p.preset = cfg.get_string("run.preset", "");
   p.env_name = cfg.get_string("run.env", "Pendulum");
@@ -39,8 +41,8 @@ RunParts build_run(Config& cfg) {
   p.seed = static_cast<uint64_t>(cfg.get_int("run.seed", 0, Range::closed(0, 9.0e15)));
   p.threads = static_cast<int>(cfg.get_int("run.threads", 0, Range::closed(0, 1024)));
   nn::configure_threads(p.threads);
-  p.env = make_env(p.env_name, eo);
-  p.eval_env = make_env(p.env_name, eo);
+  p.env = make ? make(p.env_name, eo) : make_env(p.env_name, eo);
+  p.eval_env = make ? make(p.env_name, eo) : make_env(p.env_name, eo);
   p.agent = make_agent(p.algo, AgentContext{p.env->spec(), cfg, p.seed});
   return p;
 }
@@ -59,9 +61,9 @@ Config new_run_config(const NewRunFlags& f) {
   return cfg;
 }
 
-CheckedRun check_run(Config& cfg, const std::string& out) {
+CheckedRun check_run(Config& cfg, const std::string& out, const EnvMaker& make) {
   CheckedRun r;
-  r.parts = build_run(cfg);
+  r.parts = build_run(cfg, make);
   r.opts = TrainerOptions::from(cfg, r.parts.env->spec(), r.parts.agent->schedule());
   r.out = !out.empty() ? out
                        : "runs/" + r.parts.algo + "-" + r.parts.env_name + "-d" +
@@ -69,6 +71,31 @@ CheckedRun check_run(Config& cfg, const std::string& out) {
   cfg.get_string("run.out", r.out);  // recorded for the resolved config
   cfg.check_all_used();              // unknown keys: one clear error, before anything is written
   return r;
+}
+
+void prepare_out_dir(const std::filesystem::path& dir, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir))
+      throw UsageError("--out '" + dir.string() + "' exists and is not a directory");
+    if (holds_run(dir.string())) {
+      if (!force)
+        throw UsageError("output directory '" + dir.string() + "' already holds a run; use --resume " +
+                         dir.string() + " to continue it or --force to replace it");
+      clear_run(dir.string());
+    } else if (!fs::is_empty(dir) && !force) {
+      throw UsageError("output directory '" + dir.string() + "' is not empty; use --force to write into it");
+    }
+  }
+  fs::create_directories(dir / "checkpoints", ec);
+  if (ec) throw IoError("cannot create output directory '" + dir.string() + "': " + ec.message());
+  const fs::path probe = dir / ".write_test";
+  {
+    std::ofstream f(probe);
+    if (!f || !(f << "x")) throw IoError("output directory '" + dir.string() + "' is not writable");
+  }
+  fs::remove(probe, ec);
 }
 
 LoadedRun load_run(const std::string& run_dir, const std::string& which) {

@@ -1,6 +1,8 @@
 #pragma once
 // Building a run from a resolved Config: names, env instances, agent, trainer options. Shared by `train`,
 // `eval` and `render`. Everything is validated before anything is written to disk.
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,9 +23,13 @@ struct RunParts {
   std::unique_ptr<Agent> agent;
 };
 
+// Makes the training and the evaluation env of a run (called twice). The default is the registry's
+// make_env; the Python bindings pass one that wraps Python env objects.
+using EnvMaker = std::function<std::unique_ptr<Env>(const std::string& name, const EnvOptions& options)>;
+
 // Reads run.* / env.* keys, applies the preset (under the user's keys), configures threads, builds envs +
 // agent.
-RunParts build_run(Config& cfg);
+RunParts build_run(Config& cfg, const EnvMaker& make = {});
 
 // The flags of a new `finerl train` run (not --resume), as given on the command line.
 struct NewRunFlags {
@@ -42,7 +48,12 @@ struct CheckedRun {
 // and the agent with every key and range it reads), TrainerOptions::from (train.*), run.out, then
 // cfg.check_all_used() (unknown keys). `out` "" = the default folder name. Throws on the first problem.
 // `finerl grid` calls this for every cell before it runs any, so a plan is checked by train's own rules.
-CheckedRun check_run(Config& cfg, const std::string& out);
+CheckedRun check_run(Config& cfg, const std::string& out, const EnvMaker& make = {});
+
+// Creates the run folder `dir` (with checkpoints/) for a new run and checks that it is writable; fails clearly,
+// before anything else is written, if it cannot. A folder that holds a run needs `force` (which clears it); a
+// non-empty folder that holds none needs `force` too.
+void prepare_out_dir(const std::filesystem::path& dir, bool force);
 
 struct LoadedRun {
   Config config;

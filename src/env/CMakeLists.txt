@@ -1,12 +1,12 @@
 # Env layer: API, wrappers, registry, classic control, MuJoCo tasks (embedded MJCF) and offscreen rendering.
 finerl_library(finerl_env ALIAS env SOURCES
-    registry.cpp video.cpp wrappers.cpp
+    registry.cpp vec_env.cpp video.cpp wrappers.cpp
     classic/pendulum.cpp classic/tasks.cpp
     goal/canvas.cpp goal/drawbridge.cpp goal/flat_goal_env.cpp goal/goal_task.cpp goal/pendulum_hac.cpp
     goal/pictures.cpp goal/platforms.cpp goal/tasks.cpp goal/ur5_model.cpp goal/ur5_reacher.cpp
     mujoco/ant.cpp mujoco/half_cheetah.cpp mujoco/hopper.cpp mujoco/models.cpp mujoco/mujoco_env.cpp
     mujoco/planar_walker.cpp mujoco/render.cpp mujoco/tasks.cpp mujoco/walker2d.cpp
-  DEPS finerl_core mujoco::mujoco)
+  DEPS finerl_core mujoco::mujoco Threads::Threads)
 
 # 2-D pictures of the goal tasks (Drawbridge, Platforms): Cairo, linked by absolute path like OSMesa below.
 find_package(PkgConfig REQUIRED)

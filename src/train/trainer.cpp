@@ -304,6 +304,14 @@ void Trainer::record_row() {
       ar.write_file(opts_.out_dir + "/checkpoints/best.ckpt");
     }
   }
+  if (opts_.on_row && !opts_.on_row(state_.metrics.rows().back())) row_callback_stop_ = true;
+}
+
+void Trainer::set_total_steps(int64_t total_steps) {
+  if (total_steps < std::max<int64_t>(1, state_.env_step))
+    throw UsageError("train.steps = " + std::to_string(total_steps) +
+                     " is below the env step the run has reached (" + std::to_string(state_.env_step) + ")");
+  opts_.total_steps = total_steps;
 }
 
 void Trainer::save_checkpoint(const std::string& path) const {
@@ -477,6 +485,7 @@ TrainOutcome Trainer::run() {
 
 TrainOutcome Trainer::run_loop() {
   session_start_ = now_s();
+  row_callback_stop_ = false;
   last_progress_ = session_start_;
   steps_at_session_start_ = state_.env_step;
   const int64_t abort_step = abort_at_step();
@@ -493,7 +502,7 @@ TrainOutcome Trainer::run_loop() {
       record_row();
     }
     if (opts_.checkpoint_every > 0 && state_.env_step % opts_.checkpoint_every == 0) write_checkpoint();
-    if (stop_requested()) {
+    if (stop_requested() || row_callback_stop_) {
       if (tty_) std::fputs("\n", stderr);
       const int sig = stop_signal();
       write_checkpoint();

@@ -543,3 +543,31 @@ TEST(TrainerOptions, RecordsTheResolvedHfCutoffAndRetiresTheTrainerScheduleKeys)
     EXPECT_NE(std::string(e.what()).find("<algo>.learning_starts"), std::string::npos) << e.what();
   }
 }
+
+TEST(Trainer, RowCallbackSeesEveryRowAndStopsTheRunWhenItReturnsFalse) {
+  TempDir a("cb-a"), b("cb-b");
+  const auto reference = strip_wall_clock(run_to_end(a.str()));
+  std::vector<int64_t> seen;
+  {
+    RunSetup s(b.str());
+    s.opts.on_row = [&](const MetricRow& row) {
+      seen.push_back(row.env_step);
+      return row.env_step < 1000;  // stop after the row at step 1000
+    };
+    Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+    EXPECT_EQ(t.run(), TrainOutcome::Interrupted);
+    EXPECT_EQ(t.state().env_step, 1000);
+    EXPECT_NE(read_file(b.path / "status.json").find("\"interrupted\""), std::string::npos);
+  }
+  EXPECT_EQ(seen, (std::vector<int64_t>{0, 1000}));
+  RunSetup s(b.str());
+  s.opts.on_row = [&](const MetricRow& row) {
+    seen.push_back(row.env_step);
+    return true;
+  };
+  Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
+  t.load_checkpoint(b.str() + "/checkpoints/latest.ckpt");
+  EXPECT_EQ(t.run(), TrainOutcome::Finished);
+  EXPECT_EQ(seen, (std::vector<int64_t>{0, 1000, 2000, 3000}));
+  EXPECT_EQ(strip_wall_clock(read_file(b.path / "metrics.csv")), reference);
+}

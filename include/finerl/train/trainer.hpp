@@ -6,6 +6,7 @@
 // everything the loop mutates lives in TrainerState, which the checkpoint serialises whole together with the
 // agent's and the env's state, so a resumed run writes the same metrics as an uninterrupted one.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -43,6 +44,10 @@ struct TrainerOptions {
   std::string config_yaml;    // resolved config, recorded in checkpoints
   std::string machine;        // threads and SIMD kernels, logged at each session start (bit-identical
                               // numbers need the same setting)
+  // Library use (the Python bindings' learn(callback)): called with every metrics row once it is recorded
+  // and written. Returning false stops the run as a signal does (checkpoint, status `interrupted`, run()
+  // returns Interrupted); an exception it throws fails the run like any other.
+  std::function<bool(const MetricRow&)> on_row;
   static TrainerOptions from(const Config& c, const EnvSpec& spec, const UpdateSchedule& agent_schedule);
 };
 
@@ -76,6 +81,9 @@ class Trainer {
   void load_checkpoint(const std::string& path);
   const TrainerState& state() const { return state_; }
   const TrainerOptions& options() const { return opts_; }
+  // A new budget for the next run() (>= the current env step): training continues where it stopped, as
+  // `finerl train --resume RUN --steps N` does (train.steps is not part of the run's identity).
+  void set_total_steps(int64_t total_steps);
 
  private:
   TrainOutcome run_loop();
@@ -97,8 +105,9 @@ class Trainer {
   Agent& agent_;
   TrainerOptions opts_;
   TrainerState state_;
-  RunIdentity identity_;     // recorded in every checkpoint and policy file, compared on load
-  UpdateStats last_update_;  // the latest update's statistics, for the divergence message
+  RunIdentity identity_;            // recorded in every checkpoint and policy file, compared on load
+  bool row_callback_stop_ = false;  // opts_.on_row returned false
+  UpdateStats last_update_;         // the latest update's statistics, for the divergence message
   // scratch buffers (no per-step allocation)
   std::vector<float> action_, next_obs_, eval_actions_;
   double session_start_ = 0.0, last_progress_ = 0.0, wall_at_session_start_ = 0.0;
