@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FINERL_BUILD_TESTS "Build the test suite" ON)
 option(FINERL_BUILD_BENCH "Build the Google Benchmarks" ON)
 option(FINERL_WERROR "Treat warnings as errors" OFF)
+# The Python module (python/, docs/python.md); skipped with a message when pybind11 or Python is missing.
+option(FINERL_PYTHON "Build the Python module finerl (pybind11)" ON)
 # libFuzzer targets for the parsers of user-supplied files (docs/testing.md, "Fuzzing"): builds only
 # tests/fuzz and the torch-free libraries it links, with -fsanitize=fuzzer,address,undefined. Needs clang.
 option(FINERL_FUZZ "Build only the libFuzzer targets (tests/fuzz) and their torch-free libraries" OFF)
@@ -91,6 +93,9 @@ add_subdirectory(apps/finerl)
 if(FINERL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FINERL_PYTHON)  # after enable_testing(): it registers test_python
+  add_subdirectory(python)
 endif()
 if(FINERL_BUILD_BENCH)
   find_package(benchmark QUIET)

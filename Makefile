@@ -2,6 +2,9 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# The interpreter of the Python module and its tests: Debian's, which has the apt packages numpy and pytest
+# (a pyenv or conda python3 earlier on PATH would not).
+PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || command -v python3)
 # No "Entering/Leaving directory" lines from the makes that `cmake --build` runs (exported through MAKEFLAGS).
 MAKEFLAGS += --no-print-directory
 
@@ -13,7 +16,7 @@ deps:
 	@./scripts/install-deps.sh
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DPYTHON_EXECUTABLE=$(PYTHON)
 
 configure: deps $(BUILD)/CMakeCache.txt
 
@@ -39,7 +42,7 @@ SANITIZE_TESTS ?= test_core test_replay test_explore test_env test_mujoco test_t
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINERL_SANITIZE=address,undefined \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINERL_SANITIZE=address,undefined -DFINERL_PYTHON=OFF \
 	  -DFINERL_BUILD_BENCH=OFF
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS) --target $(SANITIZE_TESTS)
 	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j$(JOBS) \
