@@ -18,8 +18,8 @@ else:
 
 @dataclass
 class EnvSpec:
-    """What identifies a finerl task instance (Gymnasium's EnvSpec fields that apply, plus the control
-    period). ``dt`` is the control period in seconds: the base period divided by ``time_divisor``."""
+    """What identifies a finerl task instance: Gymnasium's EnvSpec fields, plus the control period ``dt``
+    (seconds: the base period divided by ``time_divisor``). ``kwargs`` are make_env's options."""
 
     id: str
     max_episode_steps: int | None
@@ -27,6 +27,15 @@ class EnvSpec:
     dt: float
     kwargs: dict = field(default_factory=dict)
     entry_point: str = "finerl:make_env"
+    reward_threshold: float | None = None
+    nondeterministic: bool = False  # a seed fully determines an episode
+    order_enforce: bool = True      # a step before reset or after the end is an error
+    disable_env_checker: bool = False
+
+    def make(self, **kwargs) -> "Env":
+        """A new instance of this task, with ``kwargs`` over the original options (as gymnasium's
+        EnvSpec.make)."""
+        return make_env(self.id, **{**self.kwargs, **kwargs})
 
 
 class Env(_EnvBase):

@@ -13,6 +13,7 @@
 #include "finerl/core/error.hpp"
 #include "finerl/core/rng.hpp"
 #include "finerl/env/registry.hpp"
+#include "finerl/env/vec_env.hpp"
 
 namespace finerl::python {
 namespace {
@@ -50,7 +51,7 @@ class NativeEnv {
     uint64_t s;
     if (!seed.is_none()) {
       s = seed_value(seed);
-      seeds_ = Rng::derive(s, "python-env-reset");
+      seeds_ = reset_seed_stream(s);
       seeded_ = true;
     } else {
       if (!seeded_) {

@@ -54,6 +54,10 @@ def test_next_step_autoreset():
     # The next step resets instead of stepping: reward 0, no flags, a first observation.
     obs, rewards, terminated, truncated, infos = vec.step(actions)
     assert (rewards == 0).all() and not terminated.any() and not truncated.any() and infos == {}
+    # The reset observations are those of Env.reset() without a seed after reset(seed=3 + i): a vector env
+    # equals gymnasium's SyncVectorEnv over finerl.Env copies.
+    for i, e in enumerate(single):
+        np.testing.assert_array_equal(obs[i], e.reset()[0])
     limit_obs = obs.copy()
     obs, rewards, *_ = vec.step(actions)
     assert not np.array_equal(obs, limit_obs) and (rewards != 0).all()

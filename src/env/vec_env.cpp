@@ -41,7 +41,7 @@ void VecEnv::reset(std::span<const uint64_t> seeds, std::span<float> obs_out) {
   for (size_t i = 0; i < n; ++i) {
     const auto obs = envs_[i]->reset(seeds[i]);
     std::memcpy(obs_out.data() + i * od, obs.data(), od * sizeof(float));
-    reset_seeds_[i] = Rng::derive(seeds[i], "vec-env-autoreset");
+    reset_seeds_[i] = reset_seed_stream(seeds[i]);
     needs_reset_[i] = 0;
   }
   was_reset_ = true;

@@ -26,7 +26,7 @@ struct Reference {
   Rng seeds;
   bool ended = false;
   Reference(const std::string& name, int limit, uint64_t seed)
-      : env(std::move(copies(name, 1, limit).front())), seeds(Rng::derive(seed, "vec-env-autoreset")) {
+      : env(std::move(copies(name, 1, limit).front())), seeds(reset_seed_stream(seed)) {
     env->reset(seed);
   }
 };

@@ -6,8 +6,10 @@
 //    new episode with reward 0 and terminated = truncated = false.
 //  * SameStep: the copy is reset within step t; `obs` holds the new episode's first observation and
 //    `final_obs` the ended episode's last one (rows of the copies that ended; `ended` marks them).
-// Seeding: reset(seeds) resets copy i with seeds[i] and seeds copy i's stream of later reset seeds from it, so
-// a vector env reset with the same seeds replays the same episodes, autoresets included.
+// Seeding: reset(seeds) resets copy i with seeds[i] and starts copy i's stream of later reset seeds from it
+// (reset_seed_stream), so a vector env reset with the same seeds replays the same episodes, autoresets
+// included, and equals Gymnasium's SyncVectorEnv over finerl's Python envs (which draw unseeded resets from
+// the same stream).
 // No allocation per step: every buffer is the caller's or sized at construction.
 #include <cstdint>
 #include <exception>
@@ -21,6 +23,9 @@
 namespace finerl {
 
 enum class AutoresetMode { NextStep, SameStep };
+
+// The seeds of the resets that follow reset(seed) without a seed of their own: stream "env-reset" of `seed`.
+inline Rng reset_seed_stream(uint64_t seed) { return Rng::derive(seed, "env-reset"); }
 
 // Where step() writes its results: n rows each (n = num_envs()); obs and final_obs are n x obs_dim floats.
 struct VecStepOutput {
