@@ -10,4 +10,12 @@ cmake --build "$T/build" -j2 >/dev/null
 "$T/build/consumer"
 presets=$("$T/prefix/bin/finerl" list presets)  # not piped into grep -q: SIGPIPE under pipefail
 grep -q acerac/tnnls <<<"$presets"
+# The Python module, where it was built: installed into the prefix's site directory, importable from there.
+if [ -d "$BUILD/python/finerl" ]; then
+  py=$(grep -m1 '^PYTHON_EXECUTABLE:' "$BUILD/CMakeCache.txt" | cut -d= -f2)
+  site=$(find "$T/prefix" -type d -path '*/python3*/*-packages/finerl' | head -1)
+  test -n "$site" || { echo "the Python module was not installed under $T/prefix" >&2; exit 1; }
+  (cd "$T" && PYTHONPATH="$(dirname "$site")" "${py:-python3}" -c \
+    'import finerl, os; assert os.path.dirname(finerl.__file__).startswith(os.environ["PYTHONPATH"]); e = finerl.make_env("Hopper", 3); e.reset(seed=0); print("python:", finerl.__file__)')
+fi
 echo "ok: installed finerl found by find_package and usable"
