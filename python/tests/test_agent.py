@@ -185,3 +185,23 @@ def test_bad_input_is_a_clear_python_error(tmp_path):
     with pytest.raises(ValueError, match="total_steps"):
         finerl.Agent("random", "Pendulum").learn(0)
     assert "sac" in finerl.list_algos() and "acerac/tnnls" in finerl.list_presets()
+
+
+def test_ctrl_c_stops_learn_with_a_checkpoint_and_raises_keyboard_interrupt(tmp_path):
+    import signal
+
+    def callback(row):
+        if row["env_step"] == 500:
+            os.kill(os.getpid(), signal.SIGINT)  # as a Ctrl-C during training
+
+    agent = finerl.Agent("random", "Pendulum", {"train.eval_every": 500}, out=tmp_path / "run")
+    with pytest.raises(KeyboardInterrupt):
+        agent.learn(3000, callback=callback)
+    assert agent.env_step == 500  # the trainer polls after every step: it stops at the step of the signal
+    status = json.loads((tmp_path / "run" / "status.json").read_text())
+    assert status["state"] == "interrupted"
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
+    resumed = finerl.Agent.from_run(tmp_path / "run")
+    assert resumed.env_step == 500
+    resumed.learn(500)
+    assert resumed.env_step == 1000
