@@ -230,6 +230,7 @@ namespace {
 // A config has a few hundred settings. YAML aliases can make a short file stand for a tree of billions of nodes
 // (`b: {x: *a, y: *a}`, repeated), so the walk stops, with an error, beyond this many map entries.
 constexpr size_t kMaxEntries = 10'000;
+constexpr int kMaxDepth = 32;
 
 struct Flattener {
   const std::string& source;
@@ -259,7 +260,13 @@ struct Flattener {
     }
   }
 
-  void walk(const std::string& prefix, const YAML::Node& node) {
+  void walk(const std::string& prefix, const YAML::Node& node, int depth = 1) {
+    // Config keys are a few levels deep (hac.level0.gamma); a deeper tree is an alias that contains itself
+    // (`a: &a {b: *a}`), whose walk would never end (or end in a stack overflow).
+    if (depth > kMaxDepth)
+      throw ConfigError(where(source, node.Mark()) + ": '" + prefix.substr(0, 80) +
+                        (prefix.size() > 80 ? "..." : "") + "' is nested more than " +
+                        std::to_string(kMaxDepth) + " levels deep (a YAML alias that refers to itself?)");
     for (const auto& kv : node) {
       if (++entries > kMaxEntries)
         throw ConfigError(source + ": more than " + std::to_string(kMaxEntries) +
@@ -268,7 +275,7 @@ struct Flattener {
         throw ConfigError(where(source, kv.first.Mark()) + ": map keys must be plain names");
       const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
       if (kv.second.IsMap())
-        walk(key, kv.second);
+        walk(key, kv.second, depth + 1);
       else
         add(key, kv.second, kv.first.Mark());
     }

@@ -423,5 +423,15 @@ TEST(Config, AliasesThatExpandIntoAHugeTreeAreRefused) {
   EXPECT_EQ(small.raw("b.x"), "1");
 }
 
+TEST(Config, AnAliasThatContainsItselfIsRefusedNotWalkedForever) {
+  // Found by the config fuzz target: the walk recursed until the stack overflowed.
+  const std::string m = config_error([] { Config::from_yaml_string("a: &a {x: 1, p: *a}\n", "cycle.yaml"); });
+  EXPECT_NE(m.find("cycle.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("'a.p.p.p."), std::string::npos) << m;
+  EXPECT_NE(m.find("is nested more than 32 levels deep (a YAML alias that refers to itself?)"),
+            std::string::npos)
+      << m;
+}
+
 }  // namespace
 }  // namespace finerl
