@@ -3,7 +3,7 @@
 C++ loop, the vector env against a Python loop over single envs, predict() latency, and training on a Python
 env object against the registered task.
 
-    PYTHONPATH=build/python python3 python/bench_python.py [--quick]
+    PYTHONPATH=build/python python3 python/bench/bench_python.py [--quick]
 """
 import argparse
 import time
@@ -98,7 +98,8 @@ def main():
         steps = 20000 // k
         t0 = time.perf_counter()
         agent.learn(steps)
-        print(f"| SAC collecting on {label} (no updates) | {steps / (time.perf_counter() - t0):,.0f} steps/s |")
+        print(f"| trainer + SAC warm-up steps (random actions, no updates) on the {label} | "
+              f"{steps / (time.perf_counter() - t0):,.0f} steps/s |")
 
 
 class PyPendulum:
