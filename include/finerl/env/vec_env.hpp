@@ -25,7 +25,9 @@ namespace finerl {
 enum class AutoresetMode { NextStep, SameStep };
 
 // The seeds of the resets that follow reset(seed) without a seed of their own: stream "env-reset" of `seed`.
-inline Rng reset_seed_stream(uint64_t seed) { return Rng::derive(seed, "env-reset"); }
+inline Rng reset_seed_stream(uint64_t seed) {
+  return Rng::derive(seed, "env-reset");
+}
 
 // Where step() writes its results: n rows each (n = num_envs()); obs and final_obs are n x obs_dim floats.
 struct VecStepOutput {
