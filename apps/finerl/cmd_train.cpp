@@ -76,7 +76,7 @@ int run_train(const TrainArgs& a) {
     std::fprintf(stderr, "[finerl] %s has no checkpoint yet; starting it from the beginning\n", out.c_str());
   }
   const auto outcome = trainer.run();
-  if (outcome == TrainOutcome::Interrupted) return 130;
+  if (outcome == TrainOutcome::Interrupted) return kStopExitCode;
   std::fprintf(stderr, "[finerl] finished: %s\n", out.c_str());
   return 0;
 }
