@@ -39,6 +39,18 @@ void check_goal_view(const EnvFactoryEntry& entry, const EnvOptions& opts) {
                    " is not one; the goal tasks: " + known);
 }
 
+// env.ctrl_cost_on_raw_action changes the MuJoCo tasks' control cost; other envs would ignore it silently.
+void check_ctrl_cost_option(const EnvFactoryEntry& entry, const EnvOptions& opts) {
+  if (!opts.ctrl_cost_on_raw_action) return;
+  std::string known;
+  for (const auto& m : mujoco_tasks()) {
+    if (m.name == entry.name) return;
+    known += (known.empty() ? "" : ", ") + m.name;
+  }
+  throw UsageError("env.ctrl_cost_on_raw_action = true applies to the MuJoCo tasks (" + known + "), not to " +
+                   entry.name);
+}
+
 }  // namespace
 
 const std::vector<EnvFactoryEntry>& env_registry() {
@@ -88,6 +100,7 @@ EnvOptions env_options_from_config(const Config& config) {
   o.goal_view = config.get_string("env.goal_view", "flat", {"flat", "hierarchy"}) == "hierarchy"
                     ? GoalView::Hierarchy
                     : GoalView::Flat;
+  o.ctrl_cost_on_raw_action = config.get_bool("env.ctrl_cost_on_raw_action", o.ctrl_cost_on_raw_action);
   return o;
 }
 
@@ -104,6 +117,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& opts) {
   const EnvFactoryEntry& entry = find_env(name);
   validate_env_options(opts);
   check_goal_view(entry, opts);
+  check_ctrl_cost_option(entry, opts);
   return wrap_env(entry.make(opts), opts);
 }
 

@@ -17,7 +17,9 @@
 #include "finerl/algo/registry.hpp"
 #include "finerl/algo/susacer.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/explore/ar1.hpp"
 #include "finerl/explore/density.hpp"
 #include "finerl/nn/allocator.hpp"
 
@@ -680,9 +682,8 @@ double stat(const UpdateStats& s, const std::string& name) {
 
 class AgentTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(AgentTest, SaveLoadRoundTripGivesIdenticalActionsAndUpdates) {
-  const std::string algo = GetParam();
-  const Config cfg = small_config(algo, 50);
+// Runs an agent, checkpoints it, and continues it and a restored copy side by side: same actions and stats.
+void expect_round_trip(const std::string& algo, const Config& cfg) {
   Runner run1;
   auto a = make(algo, run1.env->spec(), cfg, 7);
   run1.run(*a, 260, [](const UpdateStats&) {});  // crosses an episode end (200 steps)
@@ -708,6 +709,58 @@ TEST_P(AgentTest, SaveLoadRoundTripGivesIdenticalActionsAndUpdates) {
   EXPECT_EQ(act1, act2);
   EXPECT_EQ(st1, st2);
   EXPECT_FALSE(st1.empty());
+}
+
+TEST_P(AgentTest, SaveLoadRoundTripGivesIdenticalActionsAndUpdates) {
+  expect_round_trip(GetParam(), small_config(GetParam(), 50));
+}
+
+// The observation normaliser is part of the checkpoint (and the reward scale of the config).
+TEST_P(AgentTest, SaveLoadRoundTripWithObservationNormaliserAndRewardScale) {
+  const std::string algo = GetParam();
+  Config cfg = small_config(algo, 50);
+  cfg.set(algo + ".normalize_obs", "true");
+  cfg.set(algo + ".reward_scale", "0.1");
+  expect_round_trip(algo, cfg);
+}
+
+// A policy file carries the normaliser: the restored agent acts the same; one without normaliser is refused.
+TEST_P(AgentTest, PolicyFileCarriesTheObservationNormaliser) {
+  const std::string algo = GetParam();
+  Config cfg = small_config(algo, 50);
+  cfg.set(algo + ".normalize_obs", "true");
+  Runner run;
+  auto a = make(algo, run.env->spec(), cfg, 7);
+  run.run(*a, 120, [](const UpdateStats&) {});
+  Archive policy;
+  a->save_policy(policy);
+  auto b = make(algo, run.env->spec(), cfg, 999);
+  b->load_policy(policy);
+  std::vector<float> x(1), y(1);
+  a->act(run.obs, false, x);
+  b->act(run.obs, false, y);
+  EXPECT_EQ(x, y);
+  auto plain = make(algo, run.env->spec(), small_config(algo, 50), 999);
+  EXPECT_THROW(plain->load_policy(policy), CheckpointError);
+  Archive plain_policy;
+  plain->save_policy(plain_policy);
+  EXPECT_THROW(b->load_policy(plain_policy), CheckpointError);
+}
+
+// The diagnostics (docs/algorithms.md, "Diagnostics") are reported by every update as shares in [0, 1].
+TEST_P(AgentTest, UpdatesReportDiagnosticShares) {
+  const std::string algo = GetParam();
+  Runner run;
+  auto a = make(algo, run.env->spec(), small_config(algo, 50), 5);
+  int updates = 0;
+  run.run(*a, 120, [&](const UpdateStats& s) {
+    ++updates;
+    for (const char* k : {"actor_sat", "actor_sat_l1", "critic_sat_l1", "mean_oob", "action_oob"}) {
+      const double v = stat(s, k);
+      EXPECT_TRUE(v >= 0.0 && v <= 1.0) << algo << " " << k << " = " << v;
+    }
+  });
+  EXPECT_GT(updates, 0);
 }
 
 // Checkpoints written before the agents shared one key scheme (agent/actor_opt, agent/critic_opt,
@@ -813,3 +866,118 @@ TEST(Susacer, SustainsAtFirstAndStdFollowsSchedule) {
 }
 
 }  // namespace
+
+// ---- MuJoCo options of the shared core: reward scale, observation normaliser, saturation diagnostics
+
+namespace {
+EnvSpec box_spec(int obs_dim, int act_dim) {
+  EnvSpec spec;
+  spec.id = "Box";
+  spec.observation = Box::uniform(obs_dim, -INFINITY, INFINITY);
+  spec.action = Box::uniform(act_dim, -1.0f, 1.0f);
+  spec.max_episode_steps = 1000;
+  return spec;
+}
+void push_steps(AcerCore& core, int steps, const std::function<float(int, int)>& obs_of, float reward) {
+  std::vector<float> obs(static_cast<size_t>(core.obs_dim)), next(obs.size()), action(core.act_dim, 0.5f);
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < core.obs_dim; ++i) {
+      obs[static_cast<size_t>(i)] = obs_of(t, i);
+      next[static_cast<size_t>(i)] = obs_of(t + 1, i);
+    }
+    core.push(Transition{obs, action, reward, false, t == steps - 1, next});
+  }
+}
+}  // namespace
+
+TEST(CoreOptions, RewardScaleMultipliesEverySampledReward) {
+  const EnvSpec spec = box_spec(3, 2);
+  Config cfg;
+  cfg.set("acer-n.reward_scale", "0.25");
+  const auto cc = CommonConfig::from(cfg, "acer-n", CommonConfig{}, spec);
+  EXPECT_EQ(cc.reward_scale, 0.25);
+  AcerCore core(AgentContext{spec, cfg, 1}, "acer-n", cc, 0, 1);
+  push_steps(
+      core, 50, [](int t, int i) { return static_cast<float>(t + i); }, 2.0f);
+  core.sample_windows(3);
+  for (size_t k = 0; k < core.window.reward.size(); ++k)
+    EXPECT_FLOAT_EQ(core.window.reward[k], core.window.mask[k] > 0 ? 0.5f : 0.0f) << k;
+}
+
+TEST(CoreOptions, NormaliserAppliesTheRunningStatisticsInActingAndInSampledWindows) {
+  const EnvSpec spec = box_spec(2, 1);
+  Config cfg;
+  cfg.set("acer-n.normalize_obs", "true");
+  cfg.set("acer-n.obs_clip", "3");
+  const auto cc = CommonConfig::from(cfg, "acer-n", CommonConfig{}, spec);
+  AcerCore core(AgentContext{spec, cfg, 1}, "acer-n", cc, 0, 1);
+  // Dimension 0 ~ 100 + t (mean about 124.5 over 50 steps), dimension 1 alternates +-7.
+  push_steps(
+      core, 50, [](int t, int i) { return i == 0 ? 100.0f + t : (t % 2 ? 7.0f : -7.0f); }, 1.0f);
+  double m0 = 0.0, v0 = 0.0;
+  for (int t = 0; t < 50; ++t) m0 += (100.0 + t) / 50.0;
+  for (int t = 0; t < 50; ++t) v0 += std::pow(100.0 + t - m0, 2) / 50.0;
+  EXPECT_NEAR(core.obs_rms.mean[0], m0, 1e-3);  // the 1e-4 prior count moves it by ~1e-4 relative
+  EXPECT_NEAR(core.obs_rms.var[0], v0, 1e-2 * v0);
+  EXPECT_NEAR(core.obs_rms.mean[1], 0.0, 1e-3);
+  // Acting: A(normalised s), which equals the actor evaluated on the normalised observation.
+  const std::vector<float> s = {130.0f, 7.0f};
+  std::vector<float> z(2), a(1), expect(1);
+  core.obs_rms.normalize(s, 3.0, z);
+  EXPECT_NEAR(z[0], (130.0 - m0) / std::sqrt(v0), 1e-2);
+  core.actor_mean(s, a);
+  {
+    torch::NoGradGuard g;
+    expect[0] = core.actor->forward(torch::tensor({z[0], z[1]}).view({1, 2}))[0][0].item<float>();
+  }
+  EXPECT_NEAR(a[0], expect[0], 1e-5);
+  // Sampled windows: every valid position normalised (and clipped to +-3), padding left at zero.
+  core.sample_windows(4);
+  const auto& w = core.window;
+  for (int b = 0; b < w.batch; ++b)
+    for (int k = 0; k <= w.max_len; ++k)
+      for (int i = 0; i < 2; ++i) {
+        const float v = w.obs[static_cast<size_t>((b * (w.max_len + 1) + k) * 2 + i)];
+        if (k <= w.length[static_cast<size_t>(b)])
+          EXPECT_LE(std::abs(v), 3.0f);
+        else
+          EXPECT_EQ(v, 0.0f);
+      }
+}
+
+TEST(CoreOptions, LargeObservationsSaturateTheActorAndNormalisingRemovesIt) {
+  const EnvSpec spec = box_spec(17, 6);
+  for (const bool normalise : {false, true}) {
+    Config cfg;
+    cfg.set("acerac.normalize_obs", normalise ? "true" : "false");
+    const auto cc = CommonConfig::from(cfg, "acerac", CommonConfig{}, spec);
+    AcerCore core(AgentContext{spec, cfg, 3}, "acerac", cc, 6, 6);
+    Rng rng(11);
+    // Velocities of +-10 as in MuJoCo's locomotion tasks.
+    push_steps(
+        core, 300, [&](int, int) { return static_cast<float>(10.0 * rng.normal()); }, 0.0f);
+    std::vector<float> s(17), a(6), xi(6);
+    Ar1Process noise(Ar1Spec{0.5, std::vector<double>(6, 0.4)});
+    for (int t = 0; t < 200; ++t) {
+      for (auto& v : s) v = static_cast<float>(10.0 * rng.normal());
+      core.act_ar1(s, true, a, noise, xi);
+    }
+    core.sample_windows(2);
+    UpdateStats st;
+    core.add_diagnostics(st);
+    const double sat = stat(st, "actor_sat_l1"), critic_sat = stat(st, "critic_sat_l1");
+    if (!normalise) {
+      // normc rows have unit norm: the pre-activation is ~ N(0, 10^2); P(|z| > 2) = 0.84.
+      EXPECT_GT(sat, 0.7);
+      EXPECT_GT(critic_sat, 0.6);
+    } else {
+      // ~ N(0, 1): P(|z| > 2) = 0.046.
+      EXPECT_LT(sat, 0.12);
+      EXPECT_LT(critic_sat, 0.15);
+    }
+    EXPECT_FALSE(std::isnan(stat(st, "mean_oob")));
+    UpdateStats again;
+    core.add_diagnostics(again);  // the acting counts were reset
+    EXPECT_EQ(stat(again, "actor_sat_l1"), 0.0);
+  }
+}

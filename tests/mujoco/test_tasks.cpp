@@ -160,6 +160,41 @@ TEST(MujocoTasks, RewardTermsObservationAndTerminationRecomputed) {
   }
 }
 
+// env.ctrl_cost_on_raw_action: the control cost charges the action as given (PyBullet's convention), the
+// simulation still applies the clipped one.
+TEST(MujocoTasks, ControlCostOnRawActionOption) {
+  const double ctrl_w[] = {0.5, 0.1, 1e-3, 1e-3};
+  const auto tasks = all_tasks();
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    SCOPED_TRACE(tasks[t].name);
+    auto clipped = tasks[t].make({});
+    auto raw = tasks[t].make({.ctrl_cost_on_raw_action = true});
+    clipped->reset(5);
+    raw->reset(5);
+    Rng rng(7 + t);
+    for (int k = 0; k < 20; ++k) {
+      const auto a = random_action(rng, raw->spec().action.dim(), 2.0);
+      const auto rc = clipped->step(a);
+      const auto rr = raw->step(a);
+      double raw_cost = 0.0, clipped_cost = 0.0;
+      for (float ai : a) {
+        raw_cost += ctrl_w[t] * ai * ai;
+        clipped_cost += ctrl_w[t] * std::clamp(static_cast<double>(ai), -1.0, 1.0) *
+                        std::clamp(static_cast<double>(ai), -1.0, 1.0);
+      }
+      EXPECT_NEAR(raw->info_value("reward_ctrl"), -raw_cost, 1e-9);
+      EXPECT_NEAR(rr.reward - rc.reward, clipped_cost - raw_cost, 1e-9);
+      EXPECT_EQ(std::vector<double>(raw->applied_action().begin(), raw->applied_action().end()),
+                std::vector<double>(clipped->applied_action().begin(), clipped->applied_action().end()));
+      EXPECT_EQ(rr.obs.size(), rc.obs.size());
+      for (size_t i = 0; i < rr.obs.size(); ++i) EXPECT_EQ(rr.obs[i], rc.obs[i]);  // same physics
+      if (rr.terminated) break;
+    }
+  }
+  EXPECT_THROW(make_env("Pendulum", {.ctrl_cost_on_raw_action = true}), UsageError);
+  EXPECT_NO_THROW(make_env("Hopper", {.ctrl_cost_on_raw_action = true}));
+}
+
 TEST(MujocoTasks, AntContactForcesOption) {
   auto env = make_ant({}, {.use_contact_forces = true});
   EXPECT_EQ(env->spec().observation.dim(), 111u);

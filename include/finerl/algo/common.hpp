@@ -13,6 +13,7 @@
 
 #include "finerl/algo/agent.hpp"
 #include "finerl/algo/registry.hpp"
+#include "finerl/algo/running_mean_std.hpp"
 #include "finerl/core/config.hpp"
 #include "finerl/core/rng.hpp"
 #include "finerl/core/time_scaling.hpp"
@@ -99,6 +100,13 @@ struct CommonConfig {
   int64_t update_every = 1;  // x d
   std::vector<int64_t> actor_hidden = {256, 256}, critic_hidden = {256, 256};
   std::string activation = "tanh", init = "normc";
+  // MuJoCo options (docs/algorithms.md, "Observation normalisation and reward scale"); the defaults are the
+  // papers' (none): rewards r -> reward_scale * r in every loss (the metrics stay in the task's units);
+  // observations normalised by a running mean / std of the stored ones and clipped to +-obs_clip, in acting and
+  // in every loss (saved in checkpoints and policy files).
+  double reward_scale = 1.0;
+  bool normalize_obs = false;
+  double obs_clip = 10.0;
   // Reads every key (base defaults = the values in `def`), validating ranges, and scales them for spec's d.
   static CommonConfig from(const Config& c, const std::string& section, const CommonConfig& def,
                            const EnvSpec& spec);
@@ -132,15 +140,25 @@ struct AcerCore {
   // `batch_size` windows of up to n steps (cut at episode ends and the write pointer) as tensors viewing
   // window; `flagged_starts`: starts only at flagged steps (SusACER's decision steps).
   WindowTensors sample_windows(int n, bool flagged_starts = false);
+  // Applies the observation normaliser and the reward scale to `window` in place (sample_windows does; an
+  // agent that samples the replay itself calls it after sampling).
+  void transform_window();
+  // Counts the diagnostics of one exploring act() (tanh saturation of the actor's hidden units from the
+  // acting pass, means and actions outside [-1, 1]); finish_stats reports them per update.
+  void note_acting(std::span<const float> action);
   // Pushes the transition with the behaviour data in `behaviour` and the given flag; counts env steps.
   void push(const Transition& t, bool flagged = true);
   // One optimiser step for each network from one forward pass: the actor loss gets gradients for theta only,
   // the critic loss for nu only (a critic path inside the actor loss, e.g. ACERAC's grad_theta W term, leaves
   // nu alone). Backward accumulates into one flat gradient buffer per network; Adam is one pass over it.
   void step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss);
-  // Records the common stats (actor_loss, critic_loss, rho_mean, rho_max, d_mean, d_abs) and counts the
-  // update.
+  // Records the common stats (actor_loss, critic_loss, rho_mean, rho_max, d_mean, d_abs; the diagnostics
+  // actor_sat, actor_sat_l1, critic_sat_l1, mean_oob, action_oob: docs/algorithms.md, "Diagnostics") and
+  // counts the update. critic_sat_l1 is measured on the window's first rows: [s_j] for a V(s) critic,
+  // [s_j, a_j] for W(u, s) (a_j standing in for u_{j-1}, which only the loss computes).
   void finish_stats(UpdateStats& s, const Losses& l);
+  // The diagnostics part of finish_stats; resets the acting counts.
+  void add_diagnostics(UpdateStats& s);
 
   // Checkpoint of `fields` (docs/algorithms.md, "Checkpoints") and of the registry name, checked on load.
   // Policy files hold the actor only.
@@ -152,7 +170,7 @@ struct AcerCore {
 
   const std::string name;  // registry name, also the config section
   const CommonConfig cfg;
-  const int obs_dim, act_dim, behaviour_dim;
+  const int obs_dim, act_dim, behaviour_dim, critic_extra_inputs;
   nn::Mlp actor{nullptr}, critic{nullptr};
   // Their parameters and gradients, each in one flat buffer (nn/flat_params.hpp): LibTorch's autograd writes
   // the gradients, DenseAdam steps the whole network at once, and acting runs the actor on the engine.
@@ -167,6 +185,13 @@ struct AcerCore {
   torch::Tensor std_t;           // [act] exploration std as a tensor
   std::vector<float> behaviour;  // behaviour data of the last act(explore=true), pushed by observe()
   std::vector<float> mean_buf;   // scratch for actor_mean
+  RunningMeanStd obs_rms;        // observation normaliser (cfg.normalize_obs; updated by push)
+  std::vector<float> obs_buf;    // scratch: the normalised observation of actor_mean
+  // Acting diagnostics since the last update (not checkpointed: they only feed the update stats).
+  struct ActingCounts {
+    int64_t steps = 0, mean_oob = 0, action_oob = 0;
+    std::vector<int64_t> saturated;  // per hidden layer of the actor
+  } acting;
   int64_t env_steps = 0, updates = 0;
   // Everything above that save/load hold, under agent/; each agent adds its exploration state to it.
   nn::StateFields fields;

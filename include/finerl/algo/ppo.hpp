@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "finerl/algo/registry.hpp"
+#include "finerl/algo/running_mean_std.hpp"
 #include "finerl/core/archive.hpp"
 
 namespace finerl {
@@ -55,17 +56,5 @@ void compute_gae(std::span<const float> reward, std::span<const float> value,
                  std::span<const uint8_t> episode_end, double gamma, double lambda,
                  std::span<float> advantage);
 
-// Running mean / variance of observations (SB3 VecNormalize's RunningMeanStd, count starts at 1e-4).
-struct RunningMeanStd {
-  std::vector<double> mean, var;
-  double count = 1e-4;
-  RunningMeanStd() = default;
-  explicit RunningMeanStd(size_t dim) : mean(dim, 0.0), var(dim, 1.0) {}
-  void update(std::span<const float> x);
-  // out = clip((x - mean) / sqrt(var + 1e-8), -clip, clip)
-  void normalize(std::span<const float> x, double clip, std::span<float> out) const;
-  void save(Archive& ar, const std::string& prefix) const;
-  void load(const Archive& ar, const std::string& prefix);
-};
 
 }  // namespace finerl

@@ -81,6 +81,9 @@ struct EnvOptions {
   int max_episode_steps = -1;   // -1: the env's default (x time_divisor); 0: no limit
   bool rescale_actions = true;  // wrap so the agent acts in [-1, 1]
   GoalView goal_view = GoalView::Flat;  // goal tasks only (env.goal_view: flat | hierarchy)
+  // MuJoCo tasks only (env.ctrl_cost_on_raw_action): the control cost charges the action as given, before
+  // clipping to the box (PyBullet's locomotion convention), instead of the applied one (docs/envs.md).
+  bool ctrl_cost_on_raw_action = false;
 };
 
 // Creates a registered env ("Pendulum", "HalfCheetah", "Hopper-v4" ...). Unknown names throw UsageError

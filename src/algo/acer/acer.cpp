@@ -93,6 +93,7 @@ UpdateStats AcerAgent::update() {
   req.max_len = longest;
   req.lengths = lengths_;
   c.replay->sample_windows(req, c.replay_rng, c.window);
+  c.transform_window();
   const auto w = window_tensors(c.window, c.obs_dim, c.act_dim, 1);
   const auto l = acer_losses(w, *c.actor, *c.critic, c.std_t, c.cfg.gamma, c.cfg.b, c.cfg.beta);
   c.step(l.actor, l.critic);

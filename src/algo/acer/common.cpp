@@ -1,5 +1,6 @@
 #include "finerl/algo/common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -109,18 +110,22 @@ CommonConfig CommonConfig::from(const Config& c, const std::string& s, const Com
       .critic_hidden = c.get_int_list(k("critic_hidden"), d.critic_hidden, Range::at_least(1)),
       .activation = c.get_string(k("activation"), d.activation, {"tanh", "relu"}),
       .init = c.get_string(k("init"), d.init, {"normc", "torch"}),
+      .reward_scale = c.get_double(k("reward_scale"), d.reward_scale, Range::positive()),
+      .normalize_obs = c.get_bool(k("normalize_obs"), d.normalize_obs),
+      .obs_clip = c.get_double(k("obs_clip"), d.obs_clip, Range::positive()),
   };
 }
 
 // ---- shared agent parts
 
 AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfig& cfg_,
-                   int critic_extra_inputs, int behaviour_dim_)
+                   int critic_extra_inputs_, int behaviour_dim_)
     : name(std::move(name_)),
       cfg(cfg_),
       obs_dim(static_cast<int>(ctx.spec.observation.dim())),
       act_dim(static_cast<int>(ctx.spec.action.dim())),
-      behaviour_dim(behaviour_dim_) {
+      behaviour_dim(behaviour_dim_),
+      critic_extra_inputs(critic_extra_inputs_) {
   const auto act = nn::parse_activation(cfg.activation);
   const auto init = nn::parse_init(cfg.init);
   auto gen = nn::make_generator(Rng::derive(ctx.seed, name + "/init").next_u64());
@@ -142,6 +147,9 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
   std_t = torch::full({act_dim}, cfg.std, torch::kFloat32);
   behaviour.assign(static_cast<size_t>(behaviour_dim), 0.0f);
   mean_buf.assign(static_cast<size_t>(act_dim), 0.0f);
+  obs_rms = RunningMeanStd(static_cast<size_t>(obs_dim));
+  obs_buf.assign(static_cast<size_t>(obs_dim), 0.0f);
+  acting.saturated.assign(cfg.actor_hidden.size(), 0);
   // Checkpoints written before the agents shared one key scheme (docs/algorithms.md, "Checkpoints") used
   // agent/actor_opt, agent/critic_opt and agent/env_steps: they are read under those names.
   fields.module("agent/actor", *actor)
@@ -157,6 +165,8 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
       .value("agent/steps", env_steps)
       .renamed_from("agent/env_steps")
       .value("agent/updates", updates);
+  // Only runs that normalise hold the normaliser (older checkpoints, which never did, still load).
+  if (cfg.normalize_obs) fields.object("agent/obs_rms", obs_rms);
 }
 
 UpdateSchedule AcerCore::schedule() const {
@@ -167,7 +177,12 @@ UpdateSchedule AcerCore::schedule() const {
 
 void AcerCore::actor_mean(std::span<const float> obs, std::span<float> out) {
   check_observation_size(obs, obs_dim);
-  const float* y = actor_net.forward(actor_params.data(), obs.data(), 1, act_tape);
+  const float* x = obs.data();
+  if (cfg.normalize_obs) {
+    obs_rms.normalize(obs, cfg.obs_clip, obs_buf);
+    x = obs_buf.data();
+  }
+  const float* y = actor_net.forward(actor_params.data(), x, 1, act_tape);
   std::copy_n(y, act_dim, out.data());
 }
 
@@ -188,6 +203,7 @@ void AcerCore::act_white(std::span<const float> obs, bool explore, std::span<flo
     return;
   }
   behaviour[0] = static_cast<float>(sample_gaussian(cfg.std, action));
+  note_acting(action);
 }
 
 void AcerCore::act_ar1(std::span<const float> obs, bool explore, std::span<float> action, Ar1Process& noise,
@@ -202,6 +218,21 @@ void AcerCore::act_ar1(std::span<const float> obs, bool explore, std::span<float
     action[k] = mean_buf[k] + xi[k];
     behaviour[k] = mean_buf[k];
   }
+  note_acting(action);
+}
+
+void AcerCore::note_acting(std::span<const float> action) {
+  // |tanh| >= tanh(2) = 0.964: the unit passes less than 7 % of its gradient (1 - tanh^2 < 0.071).
+  constexpr float kSaturated = 0.96402758f;
+  ++acting.steps;
+  if (cfg.activation == "tanh")
+    for (size_t l = 0; l < acting.saturated.size(); ++l)
+      for (int64_t u = 0; u < cfg.actor_hidden[l]; ++u)  // batch 1: row 0 of layer l's output
+        acting.saturated[l] += std::abs(act_tape.output[l][static_cast<size_t>(u)]) >= kSaturated;
+  for (size_t i = 0; i < mean_buf.size(); ++i) {
+    acting.mean_oob += std::abs(mean_buf[i]) > 1.0f;
+    acting.action_oob += std::abs(action[i]) > 1.0f;
+  }
 }
 
 WindowTensors AcerCore::sample_windows(int n, bool flagged_starts) {
@@ -210,11 +241,34 @@ WindowTensors AcerCore::sample_windows(int n, bool flagged_starts) {
   req.max_len = n;
   req.flagged_starts = flagged_starts;
   replay->sample_windows(req, replay_rng, window);
+  transform_window();
   return window_tensors(window, obs_dim, act_dim, behaviour_dim);
+}
+
+void AcerCore::transform_window() {
+  if (cfg.reward_scale != 1.0)
+    for (float& r : window.reward) r *= static_cast<float>(cfg.reward_scale);
+  if (!cfg.normalize_obs) return;
+  // Stored observations are raw; they are normalised with the current statistics when sampled (as
+  // Stable-Baselines3 does for off-policy agents), positions 0..L of each window (the rest stay zero).
+  const auto od = static_cast<size_t>(obs_dim);
+  for (int b = 0; b < window.batch; ++b) {
+    const auto L = static_cast<size_t>(window.length[static_cast<size_t>(b)]);
+    float* row = window.obs.data() + static_cast<size_t>(b) * static_cast<size_t>(window.max_len + 1) * od;
+    for (size_t k = 0; k <= L; ++k) {
+      const std::span<float> x(row + k * od, od);
+      obs_rms.normalize(x, cfg.obs_clip, x);
+    }
+    if (window.has_prev[static_cast<size_t>(b)] > 0.0f) {
+      const std::span<float> x(window.prev_obs.data() + static_cast<size_t>(b) * od, od);
+      obs_rms.normalize(x, cfg.obs_clip, x);
+    }
+  }
 }
 
 void AcerCore::push(const Transition& t, bool flagged) {
   replay->push(to_step_record(t, behaviour, flagged));
+  if (cfg.normalize_obs) obs_rms.update(t.obs);
   ++env_steps;
 }
 
@@ -239,6 +293,43 @@ void AcerCore::finish_stats(UpdateStats& s, const Losses& l) {
   s.add("rho_max", l.rho.max().item<double>());
   s.add("d_mean", l.d.mean().item<double>());
   s.add("d_abs", l.d.abs().mean().item<double>());
+  add_diagnostics(s);
+}
+
+void AcerCore::add_diagnostics(UpdateStats& s) {
+  // docs/algorithms.md, "Diagnostics". Acting counts since the last update (0 when there was none).
+  const double steps = static_cast<double>(std::max<int64_t>(1, acting.steps));
+  const double dims = steps * act_dim;
+  if (cfg.activation == "tanh") {
+    double units = 0.0, saturated = 0.0;
+    for (size_t l = 0; l < acting.saturated.size(); ++l) {
+      units += steps * static_cast<double>(cfg.actor_hidden[l]);
+      saturated += static_cast<double>(acting.saturated[l]);
+    }
+    s.add("actor_sat", saturated / units);
+    s.add("actor_sat_l1",
+          static_cast<double>(acting.saturated[0]) / (steps * static_cast<double>(cfg.actor_hidden[0])));
+    // The critic's first layer on the window's first rows: W1 x + b1 with |.| >= 2 is a saturated unit.
+    torch::NoGradGuard no_grad;
+    const auto od = static_cast<int64_t>(obs_dim);
+    const int64_t B = window.batch;
+    auto x = torch::from_blob(window.obs.data(), {B, window.max_len + 1, od}).select(1, 0);
+    if (critic_extra_inputs == act_dim) {
+      const auto a =
+          torch::from_blob(window.action.data(), {B, window.max_len, static_cast<int64_t>(act_dim)})
+              .select(1, 0);
+      x = torch::cat({x, a}, 1);
+    }
+    const auto params = critic->parameters();  // W_0 [h, in], b_0 [h], ...
+    if (B > 0 && x.size(1) == params[0].size(1)) {
+      const auto z = torch::addmm(params[1], x, params[0].t());
+      s.add("critic_sat_l1", (z.abs() >= 2.0f).to(torch::kFloat32).mean().item<double>());
+    }
+  }
+  s.add("mean_oob", static_cast<double>(acting.mean_oob) / dims);
+  s.add("action_oob", static_cast<double>(acting.action_oob) / dims);
+  acting.steps = acting.mean_oob = acting.action_oob = 0;
+  std::fill(acting.saturated.begin(), acting.saturated.end(), 0);
 }
 
 void AcerCore::save(Archive& ar) const {
@@ -255,6 +346,7 @@ void AcerCore::load(const Archive& ar) {
 
 void AcerCore::save_policy(Archive& ar) const {
   nn::save_module(ar, "policy/actor", *actor);
+  if (cfg.normalize_obs) obs_rms.save(ar, "policy/obs_rms");
   ar.put_string("policy/algo", name);
 }
 
@@ -263,10 +355,27 @@ void AcerCore::load_policy(const Archive& ar) {
     throw CheckpointError("policy file holds a '" + ar.get_string("policy/algo") + "' policy, not '" + name +
                           "'");
   nn::load_module(ar, "policy/actor", *actor);
+  const bool stored = ar.has("policy/obs_rms/mean");
+  if (stored != cfg.normalize_obs)
+    throw CheckpointError(std::string("policy file ") + (stored ? "holds" : "lacks") +
+                          " an observation normaliser, but this agent has " + name +
+                          ".normalize_obs = " + (cfg.normalize_obs ? "true" : "false"));
+  if (stored) obs_rms.load(ar, "policy/obs_rms");
 }
 
 bool AcerCore::export_policy(const std::string& path) const {
-  nn::export_module(*actor, path);
+  if (!cfg.normalize_obs) {
+    nn::export_module(*actor, path);
+    return true;
+  }
+  // The deterministic policy is A(clip((s - mean) / sqrt(var + 1e-8), +-obs_clip)): the actor with the
+  // normaliser as buffers (the layout PPO's export uses).
+  torch::nn::Module m;
+  m.register_module("actor", actor);
+  m.register_buffer("obs_mean", torch::tensor(obs_rms.mean, torch::kFloat64).to(torch::kFloat32));
+  m.register_buffer("obs_var", torch::tensor(obs_rms.var, torch::kFloat64).to(torch::kFloat32));
+  m.register_buffer("obs_clip", torch::tensor(static_cast<float>(cfg.obs_clip)));
+  nn::export_module(m, path);
   return true;
 }
 

@@ -110,6 +110,7 @@ void SusacerAgent::act(std::span<const float> obs, bool explore, std::span<float
   c.behaviour[kKind] = static_cast<float>(static_cast<int>(dec.kind));
   last_flagged_ = !dec.sustained();
   std::copy(action.begin(), action.end(), last_action_.begin());
+  c.note_acting(action);
 }
 
 void SusacerAgent::observe(const Transition& t) {

@@ -82,6 +82,8 @@ MujocoEnv::MujocoEnv(MujocoTaskSpec task, const EnvOptions& opts) : task_(std::m
       opts.max_episode_steps == -1 ? task_.base_max_episode_steps * dv : opts.max_episode_steps;
 
   ctrl_.assign(m_->nu, 0.0);
+  raw_action_.assign(m_->nu, 0.0);
+  ctrl_cost_on_raw_action_ = opts.ctrl_cost_on_raw_action;
   obs_d_.assign(task_.obs_dim, 0.0);
   obs_.assign(task_.obs_dim, 0.0f);
   info_values_.assign(task_.info_names.size(), 0.0);
@@ -119,7 +121,8 @@ StepResult MujocoEnv::step(std::span<const float> action) {
   for (size_t i = 0; i < ctrl_.size(); ++i) {
     // The env clips before applying (docs/envs.md, "Common semantics"); the wrappers hand the native box
     // through unclipped.
-    ctrl_[i] = std::clamp(static_cast<double>(action[i]), static_cast<double>(spec_.action.low[i]),
+    raw_action_[i] = static_cast<double>(action[i]);
+    ctrl_[i] = std::clamp(raw_action_[i], static_cast<double>(spec_.action.low[i]),
                           static_cast<double>(spec_.action.high[i]));
     d_->ctrl[i] = ctrl_[i];
   }
@@ -146,7 +149,8 @@ StepResult MujocoEnv::step(std::span<const float> action) {
     return r;
   }
   bool terminated = false;
-  const double reward = post_step(d_, ctrl_, spec_.dt, info_values_.data(), terminated);
+  const double reward = post_step(d_, ctrl_cost_on_raw_action_ ? raw_action_ : ctrl_, spec_.dt,
+                                  info_values_.data(), terminated);
   for (size_t i = 0; i < info_.size(); ++i) {
     // Reward terms are divided by d (docs/envs.md, "Time divisor d"); physical quantities (x_velocity ...)
     // are reported as they are.

@@ -71,7 +71,8 @@ class MujocoEnv : public Env {
   // Records what the reward needs before the frame-skip loop (e.g. x position).
   virtual void pre_step(const mjData* d) = 0;
   // Computes the d = 1 per-step reward terms into info (in info_names order) and returns the reward;
-  // `dt` is the control period; sets terminated.
+  // `dt` is the control period; sets terminated. `ctrl` is the applied (clipped) action, or the action as
+  // given with EnvOptions::ctrl_cost_on_raw_action (the tasks use it for the control cost only).
   virtual double post_step(const mjData* d, std::span<const double> ctrl, double dt, double* info,
                            bool& terminated) const = 0;
 
@@ -84,6 +85,8 @@ class MujocoEnv : public Env {
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::vector<double> ctrl_;
+  std::vector<double> raw_action_;  // the action as given (ctrl_cost_on_raw_action)
+  bool ctrl_cost_on_raw_action_ = false;
   std::vector<double> obs_d_;
   std::vector<float> obs_;
   std::vector<double> info_values_;

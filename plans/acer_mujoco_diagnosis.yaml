@@ -1,0 +1,24 @@
+# Why the ACER family trails SAC on MuJoCo at 1e5 steps (docs/results-acer.md, "Diagnosis"): ACERAC with the
+# TNNLS preset, one change at a time, on HalfCheetah and Hopper at d = 1, 2 seeds x 1e5 steps, 5 deterministic
+# episodes every 1e4 steps. Variant "base" is the TNNLS preset unchanged (it also logs the diagnostics the
+# agents record: rho, |d|, tanh saturation, out-of-box shares).
+name: acer_mujoco_diagnosis
+description: ACERAC (TNNLS preset) on HalfCheetah and Hopper, one change at a time, 2 seeds x 1e5 steps
+algos: [acerac]
+envs: [HalfCheetah, Hopper]
+seeds: 2
+budget:
+  steps: 1e5
+  eval_every: 10000
+  eval_episodes: 5
+preset: acerac/tnnls
+set: {train.checkpoint_every: 20000}
+variants:
+  - {name: base, set: {}}
+  - {name: obsnorm, set: {acerac.normalize_obs: true}}
+  - {name: rawctrl, set: {env.ctrl_cost_on_raw_action: true}}
+  - {name: rs0.1, set: {acerac.reward_scale: 0.1}}
+  - {name: alr1e-4, set: {acerac.actor_lr: 1.0e-4}}
+  - {name: alr3e-5, set: {acerac.actor_lr: 3.0e-5}}
+  - {name: std0.3, set: {acerac.std: 0.3}}
+  - {name: mem1e5, set: {acerac.memory_size: 100000}}
