@@ -56,5 +56,4 @@ void compute_gae(std::span<const float> reward, std::span<const float> value,
                  std::span<const uint8_t> episode_end, double gamma, double lambda,
                  std::span<float> advantage);
 
-
 }  // namespace finerl
