@@ -16,6 +16,7 @@ set: {train.checkpoint_every: 20000}
 variants:
   - {name: base, set: {}}
   - {name: obsnorm, set: {acerac.normalize_obs: true}}
+  - {name: vel0.1, set: {env.velocity_scale: 0.1}}
   - {name: rawctrl, set: {env.ctrl_cost_on_raw_action: true}}
   - {name: rs0.1, set: {acerac.reward_scale: 0.1}}
   - {name: alr1e-4, set: {acerac.actor_lr: 1.0e-4}}

@@ -39,16 +39,19 @@ void check_goal_view(const EnvFactoryEntry& entry, const EnvOptions& opts) {
                    " is not one; the goal tasks: " + known);
 }
 
-// env.ctrl_cost_on_raw_action changes the MuJoCo tasks' control cost; other envs would ignore it silently.
-void check_ctrl_cost_option(const EnvFactoryEntry& entry, const EnvOptions& opts) {
-  if (!opts.ctrl_cost_on_raw_action) return;
+// env.ctrl_cost_on_raw_action and env.velocity_scale change the MuJoCo tasks; other envs would ignore them
+// silently.
+void check_mujoco_options(const EnvFactoryEntry& entry, const EnvOptions& opts) {
+  const char* key = opts.ctrl_cost_on_raw_action ? "env.ctrl_cost_on_raw_action"
+                    : opts.velocity_scale != 1.0 ? "env.velocity_scale"
+                                                 : nullptr;
+  if (!key) return;
   std::string known;
   for (const auto& m : mujoco_tasks()) {
     if (m.name == entry.name) return;
     known += (known.empty() ? "" : ", ") + m.name;
   }
-  throw UsageError("env.ctrl_cost_on_raw_action = true applies to the MuJoCo tasks (" + known + "), not to " +
-                   entry.name);
+  throw UsageError(std::string(key) + " applies to the MuJoCo tasks (" + known + "), not to " + entry.name);
 }
 
 }  // namespace
@@ -101,6 +104,7 @@ EnvOptions env_options_from_config(const Config& config) {
                     ? GoalView::Hierarchy
                     : GoalView::Flat;
   o.ctrl_cost_on_raw_action = config.get_bool("env.ctrl_cost_on_raw_action", o.ctrl_cost_on_raw_action);
+  o.velocity_scale = config.get_double("env.velocity_scale", o.velocity_scale, Range::positive());
   return o;
 }
 
@@ -117,7 +121,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& opts) {
   const EnvFactoryEntry& entry = find_env(name);
   validate_env_options(opts);
   check_goal_view(entry, opts);
-  check_ctrl_cost_option(entry, opts);
+  check_mujoco_options(entry, opts);
   return wrap_env(entry.make(opts), opts);
 }
 

@@ -195,6 +195,43 @@ TEST(MujocoTasks, ControlCostOnRawActionOption) {
   EXPECT_NO_THROW(make_env("Hopper", {.ctrl_cost_on_raw_action = true}));
 }
 
+// env.velocity_scale multiplies exactly the qvel entries of the observation; the physics is unchanged.
+TEST(MujocoTasks, VelocityScaleOption) {
+  const int velocity_begin[] = {13, 8, 5, 8};  // nq - 2 (Ant), nq - 1 (the others)
+  const auto tasks = all_tasks();
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    SCOPED_TRACE(tasks[t].name);
+    auto plain = tasks[t].make({});
+    auto scaled = tasks[t].make({.velocity_scale = 0.1});
+    const int nv = plain->model()->nv, vb = velocity_begin[t];
+    Rng rng(9 + t);
+    auto check = [&](std::span<const float> a, std::span<const float> b) {
+      ASSERT_EQ(a.size(), b.size());
+      for (int i = 0; i < static_cast<int>(a.size()); ++i) {
+        const bool velocity = i >= vb && i < vb + nv;
+        const float x = a[static_cast<size_t>(i)], y = b[static_cast<size_t>(i)];
+        if (velocity)
+          EXPECT_NEAR(y, 0.1f * x, 1e-6f * (1.0f + std::abs(x))) << "obs " << i;
+        else
+          EXPECT_EQ(y, x) << "obs " << i;
+      }
+    };
+    const auto o1 = plain->reset(3);
+    const std::vector<float> first(o1.begin(), o1.end());
+    check(first, scaled->reset(3));
+    for (int k = 0; k < 10; ++k) {
+      const auto a = random_action(rng, plain->spec().action.dim());
+      const auto r1 = plain->step(a);
+      const std::vector<float> obs(r1.obs.begin(), r1.obs.end());
+      const auto r2 = scaled->step(a);
+      EXPECT_EQ(r1.reward, r2.reward);
+      check(obs, r2.obs);
+    }
+  }
+  EXPECT_THROW(make_env("Pendulum", {.velocity_scale = 0.1}), UsageError);
+  EXPECT_THROW(make_env("Hopper", {.velocity_scale = 0.0}), ConfigError);
+}
+
 TEST(MujocoTasks, AntContactForcesOption) {
   auto env = make_ant({}, {.use_contact_forces = true});
   EXPECT_EQ(env->spec().observation.dim(), 111u);

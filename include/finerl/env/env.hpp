@@ -84,6 +84,9 @@ struct EnvOptions {
   // MuJoCo tasks only (env.ctrl_cost_on_raw_action): the control cost charges the action as given, before
   // clipping to the box (PyBullet's locomotion convention), instead of the applied one (docs/envs.md).
   bool ctrl_cost_on_raw_action = false;
+  // MuJoCo tasks only (env.velocity_scale): the observation's velocity entries (qvel) multiplied by this,
+  // e.g. 0.1, the factor PyBullet's locomotion tasks apply to joint speeds (docs/envs.md).
+  double velocity_scale = 1.0;
 };
 
 // Creates a registered env ("Pendulum", "HalfCheetah", "Hopper-v4" ...). Unknown names throw UsageError

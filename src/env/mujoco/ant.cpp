@@ -21,6 +21,7 @@ class Ant final : public MujocoEnv {
              .xml = mjcf::ant(),
              .frame_skip = 5,
              .obs_dim = ant.use_contact_forces ? 27 + 14 * 6 : 27,
+             .obs_qpos_skip = 2,
              .info_names = {"reward_forward", "reward_ctrl", "reward_healthy", "reward_contact", "x_position",
                             "y_position", "x_velocity", "y_velocity", "distance_from_origin"},
              .needs_contact_forces = ant.use_contact_forces},

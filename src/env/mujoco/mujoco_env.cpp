@@ -84,6 +84,11 @@ MujocoEnv::MujocoEnv(MujocoTaskSpec task, const EnvOptions& opts) : task_(std::m
   ctrl_.assign(m_->nu, 0.0);
   raw_action_.assign(m_->nu, 0.0);
   ctrl_cost_on_raw_action_ = opts.ctrl_cost_on_raw_action;
+  if (!(opts.velocity_scale > 0.0) || !std::isfinite(opts.velocity_scale))
+    throw ConfigError("env.velocity_scale = " + std::to_string(opts.velocity_scale) +
+                      " is out of range: must be finite and > 0");
+  velocity_scale_ = opts.velocity_scale;
+  velocity_begin_ = m_->nq - task_.obs_qpos_skip;
   obs_d_.assign(task_.obs_dim, 0.0);
   obs_.assign(task_.obs_dim, 0.0f);
   info_values_.assign(task_.info_names.size(), 0.0);
@@ -166,6 +171,9 @@ StepResult MujocoEnv::step(std::span<const float> action) {
 }
 
 void MujocoEnv::finish_observation() {
+  if (velocity_scale_ != 1.0)
+    for (int i = velocity_begin_; i < velocity_begin_ + m_->nv; ++i)
+      obs_d_[static_cast<size_t>(i)] *= velocity_scale_;
   for (size_t i = 0; i < obs_.size(); ++i)
     obs_[i] = std::isfinite(obs_d_[i]) ? static_cast<float>(obs_d_[i]) : 0.0f;
 }

@@ -31,6 +31,7 @@ struct MujocoTaskSpec {
   std::string xml;     // MJCF text
   int frame_skip = 1;  // mj_step calls per env step
   int obs_dim = 0;
+  int obs_qpos_skip = 1;  // obs = [qpos[skip:], qvel, extras]: the nv velocity entries start at nq - skip
   std::vector<std::string_view> info_names;  // names starting with "reward_" are reward terms (scaled by 1/d)
   bool needs_contact_forces = false;         // call mj_rnePostConstraint after stepping (fills cfrc_ext)
   int base_max_episode_steps = 1000;         // at d = 1
@@ -87,6 +88,8 @@ class MujocoEnv : public Env {
   std::vector<double> ctrl_;
   std::vector<double> raw_action_;  // the action as given (ctrl_cost_on_raw_action)
   bool ctrl_cost_on_raw_action_ = false;
+  double velocity_scale_ = 1.0;  // applied to obs entries [velocity_begin_, velocity_begin_ + nv)
+  int velocity_begin_ = 0;
   std::vector<double> obs_d_;
   std::vector<float> obs_;
   std::vector<double> info_values_;
