@@ -347,10 +347,33 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
       for (const auto& k : ks) v += (v.empty() ? "" : ", ") + short_name(k) + "=" + value_of(r, k);
       return v;
     };
+    // One-at-a-time variants (a plan of "base" plus one change each): a key whose value most groups share
+    // (a strict majority) is named only in the groups that differ from it, so each group is labelled by its own
+    // change and the base group by the algorithm alone. Keys without a majority value (a sweep's axes) are
+    // named in every group. The labels stay distinct: two groups differ in some named key, and there at least
+    // one of them shows its value.
+    std::set<std::vector<std::string>> group_tuples;
+    for (const auto* r : members) group_tuples.insert(tuple_of(r, named));
+    std::map<std::string, std::string> majority;  // key -> value held by more than half of the groups
+    for (size_t i = 0; i < named.size(); ++i) {
+      std::map<std::string, size_t> count;
+      for (const auto& t : group_tuples) ++count[t[i]];
+      for (const auto& [v, c] : count)
+        if (2 * c > group_tuples.size()) majority[named[i]] = v;
+    }
+    auto label_of = [&](const RunData* r) {
+      std::string v;
+      for (const auto& k : named) {
+        const auto m = majority.find(k);
+        if (m != majority.end() && m->second == value_of(r, k)) continue;
+        v += (v.empty() ? "" : ", ") + short_name(k) + "=" + value_of(r, k);
+      }
+      return v;
+    };
     std::map<std::string, std::vector<const RunData*>> by_variant;
     std::map<std::string, std::string> diff_of;
     for (const auto* r : members) {
-      const std::string v = describe(r, named);
+      const std::string v = label_of(r);
       by_variant[v].push_back(r);
       diff_of[v] = describe(r, all_differing);
     }

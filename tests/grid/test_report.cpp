@@ -266,6 +266,39 @@ TEST(Report, LabelsNameOnlyTheKeysThatTellGroupsApart) {
   if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
 }
 
+// A plan of one-at-a-time changes (a base and variants that each move one key): each group is labelled by its own
+// change, the base by the algorithm alone, also when the variants change different keys.
+TEST(Report, OneAtATimeVariantsAreLabelledByTheirChange) {
+  const fs::path root = temp_dir("one_at_a_time");
+  const std::vector<Row> rows{{0, 0}, {100, 10}, {200, 20}};
+  const std::string base = "acerac:\n  std: 0.4\n  actor_lr: 1.0e-5\n  normalize_obs: false\n";
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {"base", base},
+      {"std", "acerac:\n  std: 0.3\n  actor_lr: 1.0e-5\n  normalize_obs: false\n"},
+      {"lr_hi", "acerac:\n  std: 0.4\n  actor_lr: 1.0e-4\n  normalize_obs: false\n"},
+      {"lr_mid", "acerac:\n  std: 0.4\n  actor_lr: 3.0e-5\n  normalize_obs: false\n"},
+      {"norm", "acerac:\n  std: 0.4\n  actor_lr: 1.0e-5\n  normalize_obs: true\n"}};
+  for (const auto& [name, yaml] : variants)
+    for (int seed : {0, 1})
+      make_run(root / (name + std::to_string(seed)), "acerac", "Hopper", 1, seed, rows, yaml);
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 5u);
+  std::vector<std::string> labels;
+  for (const auto& g : groups) {
+    labels.push_back(g.label());
+    EXPECT_EQ(g.run_dirs.size(), 2u) << g.label();
+  }
+  std::sort(labels.begin(), labels.end());
+  EXPECT_EQ(labels,
+            (std::vector<std::string>{"acerac", "acerac (actor_lr=1.0e-4)", "acerac (actor_lr=3.0e-5)",
+                                      "acerac (normalize_obs=true)", "acerac (std=0.3)"}));
+  const GroupResult& norm = find(groups, "acerac (normalize_obs=true)", "Hopper-d1");
+  EXPECT_NE(norm.config_diff.find("std=0.4"), std::string::npos) << norm.config_diff;  // all keys kept here
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
 // The figures' legend sits below the axes (covering no curve) and inside the saved image, also with many long
 // labels. plot.py --layout reports where matplotlib put everything.
 TEST(Report, LegendsStayOutOfTheAxesAndInsideTheFigure) {
