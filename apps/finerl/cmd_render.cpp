@@ -2,14 +2,9 @@
 // writes an H.264 MP4 (through ffmpeg) and/or one frame as PNG; goal tasks show the agent's live subgoals.
 // Frames are rendered offscreen (OSMesa) every `stride` env steps so that the video plays in real time at no
 // more than --fps frames per second, whatever the time divisor.
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,6 +16,7 @@
 #include "finerl/core/rng.hpp"
 #include "finerl/env/video.hpp"
 #include "help_text.hpp"
+#include "output_check.hpp"
 #include "returns_text.hpp"
 #include "run_loader.hpp"
 
@@ -40,24 +36,6 @@ std::string seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g s", s);
   return buf;
-}
-
-// The output file can be created (or appended to) now: fails before anything is loaded or rendered. A file
-// created by the probe is removed again.
-void check_writable(const std::string& path, const char* flag) {
-  namespace fs = std::filesystem;
-  const auto parent = fs::absolute(path).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw UsageError(std::string(flag) + " " + path + ": folder " + parent.string() + " does not exist");
-  if (fs::is_directory(path, ec)) throw UsageError(std::string(flag) + " " + path + " is a folder");
-  const bool existed = fs::exists(path, ec);
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw IoError(std::string(flag) + " " + path + ": cannot write in " + parent.string() + " (" +
-                  std::strerror(errno) + ")");
-  ::close(fd);
-  if (!existed) fs::remove(path, ec);
 }
 
 int run_render(const RenderArgs& a) {

@@ -8,15 +8,21 @@ finerl_library(finerl_agent_reference ALIAS agent_reference
 set(D ${CMAKE_CURRENT_SOURCE_DIR})
 # Torch-free pieces both families use (the observation normaliser).
 finerl_library(finerl_algo_common ALIAS algo_common SOURCES ${D}/running_mean_std.cpp DEPS finerl_core)
+# The deterministic policy as plain data and its torch-free writers (JSON, C++ header); the TorchScript writer
+# is the one piece of deployment that needs LibTorch, in a library of its own.
+finerl_library(finerl_policy ALIAS policy SOURCES ${D}/policy.cpp ${D}/policy_export.cpp
+  DEPS finerl_core PRIVATE_DEPS nlohmann_json::nlohmann_json)
+finerl_library(finerl_policy_torchscript ALIAS policy_torchscript SOURCES ${D}/policy_torchscript.cpp
+  DEPS finerl_policy ${TORCH_LIBRARIES})
 finerl_library(finerl_algo_acer ALIAS algo_acer
   SOURCES ${D}/acer/common.cpp ${D}/acer/acer.cpp ${D}/acer/acer_n.cpp ${D}/acer/acerac.cpp
           ${D}/acer/acerac2020.cpp ${D}/acer/susacer.cpp ${D}/acer/acer_registry.cpp ${D}/presets.cpp
-  DEPS finerl_algo_common finerl_nn finerl_replay finerl_explore finerl_env)
+  DEPS finerl_algo_common finerl_policy finerl_nn finerl_replay finerl_explore finerl_env)
 finerl_library(finerl_algo_baselines ALIAS algo_baselines
   SOURCES ${D}/baselines/baseline_common.cpp ${D}/baselines/dense_twin_q.cpp ${D}/baselines/sac.cpp
           ${D}/baselines/td3.cpp
           ${D}/baselines/ppo.cpp ${D}/baselines/cdau.cpp ${D}/baselines/baseline_registry.cpp
-  DEPS finerl_algo_common finerl_nn finerl_replay finerl_explore finerl_env)
+  DEPS finerl_algo_common finerl_policy finerl_nn finerl_replay finerl_explore finerl_env)
 # The registry (composition root) also lists the hierarchies of src/hrl/ (finerl_hrl, defined after this folder).
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp
   DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines finerl_hrl)

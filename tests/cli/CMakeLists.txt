@@ -11,3 +11,7 @@ set_tests_properties(cli_outputs PROPERTIES TIMEOUT 300)
 # `make demo` output (stub cmake and finerl: no build, no training).
 add_test(NAME make_demo_quiet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_make_demo.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(make_demo_quiet PROPERTIES TIMEOUT 120)
+# finerl export: the three formats and its errors (the header compiled with the system compiler).
+add_test(NAME cli_export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_export.sh $<TARGET_FILE:finerl>
+                                      ${CMAKE_CXX_COMPILER})
+set_tests_properties(cli_export PROPERTIES TIMEOUT 300)

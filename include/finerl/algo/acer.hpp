@@ -34,6 +34,7 @@ class AcerAgent final : public Agent {
   void save_policy(Archive& ar) const override { core_.save_policy(ar); }
   void load_policy(const Archive& ar) override { core_.load_policy(ar); }
   bool export_policy(const std::string& path) const override { return core_.export_policy(path); }
+  std::optional<PolicyDescription> describe_policy() const override { return core_.describe_policy(); }
 
  private:
   AcerCore core_;

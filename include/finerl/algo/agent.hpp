@@ -10,11 +10,13 @@
 // if (observe_test(next_obs, terminated, truncated)) end the episode; } on a separate env; it must not touch
 // exploration state or random streams used for training.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "finerl/algo/policy.hpp"
 #include "finerl/core/archive.hpp"
 #include "finerl/core/error.hpp"
 
@@ -75,6 +77,10 @@ class Agent {
   virtual void load_policy(const Archive& ar) = 0;
   // Deployment export (TorchScript-loadable weights file); default: not supported.
   virtual bool export_policy(const std::string& /*path*/) const { return false; }
+  // The deterministic policy act(obs, explore=false) computes, as plain data (algo/policy.hpp), up to the
+  // clip to [-1, 1] the env applies to an unbounded action (the description includes it), for `finerl export`; the env part (action bounds, control period) is left to the exporter. Default: none (this
+  // agent's policy is not one feed-forward network, e.g. a hierarchy).
+  virtual std::optional<PolicyDescription> describe_policy() const { return std::nullopt; }
 
   // ---- hooks for agents that end episodes themselves (goal-conditioned hierarchies); flat agents keep the
   // defaults ----

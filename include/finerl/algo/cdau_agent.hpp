@@ -28,6 +28,7 @@ class CdauAgent final : public Agent {
   void save_policy(Archive& ar) const override;
   void load_policy(const Archive& ar) override;
   bool export_policy(const std::string& path) const override;
+  std::optional<PolicyDescription> describe_policy() const override;
   const OuNoise& noise() const { return ou_; }
 
  private:

@@ -167,6 +167,8 @@ struct AcerCore {
   void save_policy(Archive& ar) const;
   void load_policy(const Archive& ar);
   bool export_policy(const std::string& path) const;
+  // A(s) on the (optionally normalised) observation, clipped to [-1, 1] as the env clips it (algo/policy.hpp).
+  PolicyDescription describe_policy() const;
 
   const std::string name;  // registry name, also the config section
   const CommonConfig cfg;

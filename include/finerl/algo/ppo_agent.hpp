@@ -36,6 +36,7 @@ class PpoAgent final : public Agent {
   void save_policy(Archive& ar) const override;
   void load_policy(const Archive& ar) override;
   bool export_policy(const std::string& path) const override;
+  std::optional<PolicyDescription> describe_policy() const override;
 
   int64_t rollout_size() const { return static_cast<int64_t>(roll_.reward.size()); }
 

@@ -31,6 +31,7 @@ class SacAgent final : public Agent {
   void save_policy(Archive& ar) const override;
   void load_policy(const Archive& ar) override;
   bool export_policy(const std::string& path) const override;
+  std::optional<PolicyDescription> describe_policy() const override;
   const SacConfig& config() const { return cfg_; }
   int64_t replay_size() const { return replay_.size(); }
 

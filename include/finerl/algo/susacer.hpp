@@ -48,6 +48,7 @@ class SusacerAgent final : public Agent {
   void save_policy(Archive& ar) const override { core_.save_policy(ar); }
   void load_policy(const Archive& ar) override { core_.load_policy(ar); }
   bool export_policy(const std::string& path) const override { return core_.export_policy(path); }
+  std::optional<PolicyDescription> describe_policy() const override { return core_.describe_policy(); }
 
   double expected_duration() const { return sustain_.schedule().expected_duration(core_.env_steps); }
   double behaviour_std() const;  // sigma / sqrt(E_t) (or sigma with compat_constant_std)

@@ -30,6 +30,7 @@ class Td3Agent final : public Agent {
   void save_policy(Archive& ar) const override;
   void load_policy(const Archive& ar) override;
   bool export_policy(const std::string& path) const override;
+  std::optional<PolicyDescription> describe_policy() const override;
 
  private:
   struct State : baseline::OffPolicyState {

@@ -379,4 +379,20 @@ bool AcerCore::export_policy(const std::string& path) const {
   return true;
 }
 
+PolicyDescription AcerCore::describe_policy() const {
+  PolicyDescription p;
+  p.algo = name;
+  p.obs_dim = obs_dim;
+  p.act_dim = act_dim;
+  if (cfg.normalize_obs) p.normalizer = PolicyNormalizer{obs_rms.mean, obs_rms.var, cfg.obs_clip, 1e-8};
+  const auto& shape = actor_net.shape();
+  p.layers = dense_policy_layers(
+      obs_dim, shape.hidden, act_dim,
+      shape.activation == nn::Activation::Tanh ? PolicyActivation::Tanh : PolicyActivation::ReLU,
+      actor_params.data());
+  // The deterministic action is the Gaussian mean itself, unbounded; the env clips it to its box.
+  p.output = PolicyOutput::Clip;
+  return p;
+}
+
 }  // namespace finerl::acer

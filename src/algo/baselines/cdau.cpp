@@ -168,6 +168,44 @@ bool CdauAgent::export_policy(const std::string& path) const {
   return true;
 }
 
+std::optional<PolicyDescription> CdauAgent::describe_policy() const {
+  // act(explore=false): tanh(actor(s)), the actor ReLU with LayerNorm before each activation (cdau.layer_norm).
+  torch::NoGradGuard no_grad;
+  const auto params = actor_->named_parameters();
+  const auto floats = [&](const std::string& key) {
+    const auto t = params[key].contiguous();
+    const float* d = t.data_ptr<float>();
+    return std::vector<float>(d, d + t.numel());
+  };
+  PolicyDescription p;
+  p.algo = name();
+  p.obs_dim = static_cast<int>(obs_dim_);
+  p.act_dim = static_cast<int>(act_dim_);
+  const auto& spec = actor_->spec();
+  const size_t n_layers = spec.hidden.size() + 1;
+  for (size_t l = 0; l < n_layers; ++l) {
+    const bool head = l + 1 == n_layers;
+    const std::string lin = "linear" + std::to_string(l);
+    PolicyLayer layer;
+    layer.weight = floats(lin + ".weight");
+    layer.bias = floats(lin + ".bias");
+    layer.out = static_cast<int>(layer.bias.size());
+    layer.in = static_cast<int>(layer.weight.size() / layer.bias.size());
+    if (!head && spec.layer_norm) {
+      const std::string norm = "norm" + std::to_string(l);
+      layer.norm_gain = floats(norm + ".weight");
+      layer.norm_bias = floats(norm + ".bias");
+      layer.norm_eps = 1e-5;  // torch::nn::LayerNorm's default
+    }
+    layer.activation =
+        head ? PolicyActivation::None
+             : (spec.activation == nn::Activation::Tanh ? PolicyActivation::Tanh : PolicyActivation::ReLU);
+    p.layers.push_back(std::move(layer));
+  }
+  p.output = PolicyOutput::Tanh;
+  return p;
+}
+
 std::unique_ptr<Agent> make_cdau_agent(const AgentContext& ctx) {
   return std::make_unique<CdauAgent>(ctx.spec, CdauConfig::from(ctx.config, ctx.spec), ctx.seed);
 }

@@ -310,6 +310,23 @@ bool PpoAgent::export_policy(const std::string& path) const {
   return true;
 }
 
+std::optional<PolicyDescription> PpoAgent::describe_policy() const {
+  // act(explore=false): the Gaussian mean of the (optionally normalised) observation, clipped to [-1, 1]
+  // (ppo.clip_actions does it in the agent; without it the env clips).
+  PolicyDescription p;
+  p.algo = name();
+  p.obs_dim = static_cast<int>(obs_dim_);
+  p.act_dim = static_cast<int>(act_dim_);
+  if (cfg_.normalize_obs) p.normalizer = PolicyNormalizer{obs_rms_.mean, obs_rms_.var, cfg_.obs_clip, 1e-8};
+  const auto& shape = actor_net_.shape();
+  p.layers = dense_policy_layers(
+      shape.in, shape.hidden, shape.out,
+      shape.activation == nn::Activation::Tanh ? PolicyActivation::Tanh : PolicyActivation::ReLU,
+      flat_.data());  // the actor is first in flat_
+  p.output = PolicyOutput::Clip;
+  return p;
+}
+
 std::unique_ptr<Agent> make_ppo_agent(const AgentContext& ctx) {
   return std::make_unique<PpoAgent>(ctx.spec, PpoConfig::from(ctx.config, ctx.spec), ctx.seed);
 }

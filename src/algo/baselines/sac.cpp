@@ -355,6 +355,20 @@ bool SacAgent::export_policy(const std::string& path) const {
   return true;
 }
 
+std::optional<PolicyDescription> SacAgent::describe_policy() const {
+  // act(explore=false): tanh(clamp(mu(s), +-mean_max)), mu the first half of the actor's [mean, log_std].
+  PolicyDescription p;
+  p.algo = name();
+  p.obs_dim = static_cast<int>(obs_dim_);
+  p.act_dim = static_cast<int>(act_dim_);
+  const auto& shape = actor_net_.shape();
+  p.layers = dense_policy_layers(shape.in, shape.hidden, shape.out, PolicyActivation::ReLU,
+                                 actor_params_.data(), static_cast<int>(act_dim_));
+  p.mean_clamp = cfg_.mean_max > 0.0 ? cfg_.mean_max : 0.0;
+  p.output = PolicyOutput::Tanh;
+  return p;
+}
+
 std::unique_ptr<Agent> make_sac_agent(const AgentContext& ctx) {
   return std::make_unique<SacAgent>(ctx.spec, SacConfig::from(ctx.config, ctx.spec), ctx.seed);
 }

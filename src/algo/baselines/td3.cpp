@@ -234,6 +234,21 @@ bool Td3Agent::export_policy(const std::string& path) const {
   return true;
 }
 
+std::optional<PolicyDescription> Td3Agent::describe_policy() const {
+  // act(explore=false): tanh(mu(s)).
+  PolicyDescription p;
+  p.algo = name();
+  p.obs_dim = static_cast<int>(obs_dim_);
+  p.act_dim = static_cast<int>(act_dim_);
+  const auto& shape = actor_net_.shape();
+  p.layers = dense_policy_layers(
+      shape.in, shape.hidden, shape.out,
+      shape.activation == nn::Activation::Tanh ? PolicyActivation::Tanh : PolicyActivation::ReLU,
+      actor_params_.data());
+  p.output = PolicyOutput::Tanh;
+  return p;
+}
+
 std::unique_ptr<Agent> make_td3_agent(const AgentContext& ctx) {
   return std::make_unique<Td3Agent>(ctx.spec, Td3Config::from(ctx.config, ctx.spec), ctx.seed);
 }

@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# `finerl export`: the three formats from a trained run (the header compiles warning-free on its own, the JSON
+# holds the run's sizes and bounds), and the errors, each naming the problem, leaving nothing at --out.
+# Torch's Python package is optional: with it, torch.jit.load runs the TorchScript file; without, that check is
+# skipped. Usage: test_cli_export.sh FINERL_BINARY CXX
+set -u
+FINERL="$1"
+CXX="$2"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+# expect <exit code> <substring of stderr> -- command...
+expect() {
+  local code="$1" text="$2"; shift 3
+  local out rc
+  out=$("$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" != "$code" ] || [[ "$out" != *"$text"* ]]; then
+    echo "FAIL: $* -> rc=$rc (want $code), stderr: $out (want '$text')"; fail=1
+  else
+    echo "ok: $* -> $rc: $(echo "$out" | head -n 1)"
+  fi
+}
+train() {  # train <algo> <dir> [--set ...]
+  local algo="$1" dir="$2"; shift 2
+  "$FINERL" train --algo "$algo" --env Pendulum --steps 300 --seed 1 --out "$dir" --set train.progress=none \
+    --set train.eval_every=150 --set train.eval_episodes=1 "$@" > /dev/null ||
+    { echo "FAIL: training $algo"; exit 1; }
+}
+train acerac "$T/acerac" --set acerac.memory_size=1000 --set acerac.learning_starts=100 \
+  --set acerac.actor_hidden=[32,16] --set acerac.critic_hidden=[32,16] --set acerac.normalize_obs=true
+train random "$T/random"
+
+# The three formats.
+for f in json header torchscript; do
+  if out=$("$FINERL" export --run "$T/acerac" --format $f --out "$T/p.$f" 2>&1) && [ -s "$T/p.$f" ] &&
+     [[ "$out" == *"exported the acerac policy of $T/acerac (best checkpoint) as $f: 3 -> 32 -> 16 -> 1 (tanh), observation normaliser, output clip, rescaled to the env's action box"* ]]; then
+    echo "ok: export --format $f"
+  else echo "FAIL: export --format $f: $out"; fail=1; fi
+done
+if python3 - "$T/p.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["format"] == "finerl-policy" and j["version"] == 1, j["format"]
+assert (j["algo"], j["env"], j["obs_dim"], j["act_dim"]) == ("acerac", "Pendulum", 3, 1)
+assert [(l["in"], l["out"], l["activation"]) for l in j["layers"]] == [(3, 32, "tanh"), (32, 16, "tanh"), (16, 1, "none")]
+assert len(j["layers"][0]["weight"]) == 32 and len(j["layers"][0]["weight"][0]) == 3
+assert j["normalizer"]["clip"] == 10.0 and len(j["normalizer"]["mean"]) == 3
+assert j["output"] == "clip" and j["action"] == {"rescale": True, "low": [-2.0], "high": [2.0]}
+assert abs(j["control_period"] - 0.05) < 1e-12
+PY
+then echo "ok: the JSON holds the run's sizes, normaliser and bounds"; else echo "FAIL: JSON contents"; fail=1; fi
+# The header compiles on its own with every warning as an error, in a namespace of the user's choice.
+"$FINERL" export --run "$T/acerac" --format header --namespace robot::arm --out "$T/ns.hpp" > /dev/null
+if printf '#include "%s"\nint main() { float o[3] = {1, 0, 0}, a[1]; robot::arm::forward(o, a); return a[0] >= -2.0f && a[0] <= 2.0f ? 0 : 1; }\n' "$T/ns.hpp" > "$T/main.cpp" &&
+   "$CXX" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror "$T/main.cpp" -o "$T/main" && "$T/main"; then
+  echo "ok: the header compiles warning-free and runs"
+else echo "FAIL: the header does not compile or run"; fail=1; fi
+"$FINERL" export --run "$T/acerac" --format header --ar1-alpha 0.9 --ar1-std 0.3 --out "$T/ar1.hpp" > /dev/null
+if grep -q "inline void behaviour(const float\* obs, float\* action, NoiseState& s) noexcept" "$T/ar1.hpp" &&
+   ! grep -q "NoiseState" "$T/p.header"; then echo "ok: --ar1-* adds the behaviour policy"
+else echo "FAIL: --ar1-alpha/--ar1-std"; fail=1; fi
+if python3 -c "import torch" 2> /dev/null; then
+  if python3 - "$T/p.torchscript" <<'PY'
+import sys, torch
+m = torch.jit.load(sys.argv[1])
+a = m(torch.zeros(4, 3))
+assert a.shape == (4, 1) and a.dtype == torch.float32 and bool(((a >= -2) & (a <= 2)).all())
+PY
+  then echo "ok: torch.jit.load runs the TorchScript policy"; else echo "FAIL: torch.jit.load"; fail=1; fi
+else
+  echo "skip: Python torch is not installed (torch.jit.load check)"
+fi
+
+# Errors name the problem and write nothing.
+expect 2 "'$T/none' is not a finerl run folder (no config.yaml)" -- \
+  "$FINERL" export --run "$T/none" --format json --out "$T/e.json"
+expect 2 "has a 'random' agent, whose policy cannot be exported" -- \
+  "$FINERL" export --run "$T/random" --format header --out "$T/e.hpp"
+expect 2 "--ar1-alpha applies to --format header only, not --format json" -- \
+  "$FINERL" export --run "$T/acerac" --format json --ar1-alpha 0.5 --out "$T/e.json"
+expect 2 "--ar1-alpha and --ar1-std go together" -- \
+  "$FINERL" export --run "$T/acerac" --format header --ar1-alpha 0.5 --out "$T/e.hpp"
+expect 2 "--ar1-alpha = 1 is out of range: must be in [0, 1)" -- \
+  "$FINERL" export --run "$T/acerac" --format header --ar1-alpha 1 --ar1-std 0.2 --out "$T/e.hpp"
+expect 2 "--namespace 'my-policy' is not a C++ namespace name" -- \
+  "$FINERL" export --run "$T/acerac" --format header --namespace my-policy --out "$T/e.hpp"
+expect 2 "--out $T/no/p.json: folder $T/no does not exist" -- \
+  "$FINERL" export --run "$T/acerac" --format json --out "$T/no/p.json"
+expect 2 "--format: onnx not in {torchscript,header,json}" -- \
+  "$FINERL" export --run "$T/acerac" --format onnx --out "$T/e.onnx"
+cp -r "$T/acerac" "$T/nockpt" && rm -f "$T/nockpt/checkpoints/"*.ckpt
+expect 1 "run '$T/nockpt' has no checkpoint ($T/nockpt/checkpoints/latest.ckpt)" -- \
+  "$FINERL" export --run "$T/nockpt" --format json --out "$T/e.json"
+if ls "$T"/e.* > /dev/null 2>&1; then echo "FAIL: a failed export left $(ls "$T"/e.*)"; fail=1
+else echo "ok: failed exports wrote nothing"; fi
+exit $fail
