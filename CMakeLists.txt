@@ -94,6 +94,8 @@ if(FINERL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# Examples (docs/deploy.md): built with the project, after tests/ so that their ctest entries are registered.
+add_subdirectory(examples/control_loop)
 if(FINERL_PYTHON)  # after enable_testing(): it registers test_python
   add_subdirectory(python)
 endif()

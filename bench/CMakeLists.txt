@@ -17,3 +17,11 @@ endforeach()
 add_executable(profile_ops ${CMAKE_CURRENT_SOURCE_DIR}/profile_ops.cpp)
 target_link_libraries(profile_ops PRIVATE finerl_train finerl_algo finerl_nn)
 finerl_warnings(profile_ops)
+
+# policy_header_latency: forward() latency of exported policy headers (docs/deploy.md), compiled with the
+# system compiler at run time. Torch-free. A plain program, not a Google Benchmark.
+add_executable(policy_header_latency ${CMAKE_CURRENT_SOURCE_DIR}/policy_header_latency.cpp)
+target_link_libraries(policy_header_latency PRIVATE finerl_policy)
+target_compile_definitions(policy_header_latency PRIVATE FINERL_CXX="${CMAKE_CXX_COMPILER}"
+                           FINERL_HEADER_DRIVER="${PROJECT_SOURCE_DIR}/tests/policy/header_driver.cpp")
+finerl_warnings(policy_header_latency)
