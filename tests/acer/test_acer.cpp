@@ -19,6 +19,7 @@
 #include "finerl/core/error.hpp"
 #include "finerl/core/rng.hpp"
 #include "finerl/env/env.hpp"
+#include "finerl/env/registry.hpp"
 #include "finerl/explore/ar1.hpp"
 #include "finerl/explore/density.hpp"
 #include "finerl/nn/allocator.hpp"
@@ -559,7 +560,13 @@ TEST(Presets, ListedAndResolvedPerEnvAndDivisor) {
   size_t ours = 0;
   for (const auto& p : all)
     for (const auto& e : acer_family_agents()) ours += p.algo == e.name;
-  EXPECT_EQ(ours, 20u);  // 15 from the papers + 5 Pendulum presets
+  EXPECT_EQ(ours, 24u);  // 15 from the papers + 5 Pendulum + 4 MuJoCo presets
+  // A MuJoCo preset is its paper preset plus the velocity scale.
+  const auto mj = preset_config("acerac/mujoco", "Walker2d", 1),
+             paper = preset_config("acerac/tnnls", "Walker2d", 1);
+  EXPECT_DOUBLE_EQ(mj.get_double("env.velocity_scale", 1.0), 0.1);
+  for (const char* k : {"acerac.actor_lr", "acerac.critic_lr", "acerac.std", "acerac.n", "acerac.alpha"})
+    EXPECT_DOUBLE_EQ(mj.get_double(k, -1), paper.get_double(k, -2)) << k;
   const auto hc3 = preset_config("acer/tnnls", "HalfCheetah-v4", 3);
   EXPECT_DOUBLE_EQ(hc3.get_double("acer.actor_lr", 0), 3e-6);
   EXPECT_DOUBLE_EQ(hc3.get_double("acer.critic_lr", 0), 3e-5);
@@ -598,6 +605,7 @@ TEST(Presets, EveryPresetBuildsItsAgentAndUsesEveryKey) {
       for (auto& e : acer_family_agents())
         if (e.name == info.algo) agent = e.make(ctx);
       ASSERT_TRUE(agent) << info.name;
+      env_options_from_config(cfg);  // the env's keys (the mujoco presets set env.velocity_scale)
       EXPECT_NO_THROW(cfg.check_all_used()) << info.name;
     }
   }
