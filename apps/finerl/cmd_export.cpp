@@ -49,7 +49,16 @@ PolicyDescription run_policy(const LoadedRun& r, const std::string& run_dir) {
     p.rescale = true;
     p.low = box.low;
     p.high = box.high;
+    return p;
   }
+  // Without the rescaling the agent acted in the env's own box, which the env clipped to; the description's
+  // clip is to [-1, 1], so it only matches that box.
+  const Box& box = spec.action;
+  for (size_t i = 0; i < box.dim(); ++i)
+    if (p.output == PolicyOutput::Clip && (box.low[i] != -1.0f || box.high[i] != 1.0f))
+      throw UsageError("run '" + run_dir + "' has env.rescale_actions = false and the action box " +
+                       box.describe() +
+                       ": the exported policy clips to [-1, 1], which only matches a [-1, 1] box");
   return p;
 }
 

@@ -88,6 +88,9 @@ expect 2 "--out $T/no/p.json: folder $T/no does not exist" -- \
   "$FINERL" export --run "$T/acerac" --format json --out "$T/no/p.json"
 expect 2 "--format: onnx not in {torchscript,header,json}" -- \
   "$FINERL" export --run "$T/acerac" --format onnx --out "$T/e.onnx"
+train acer "$T/raw" --set acer.memory_size=500 --set env.rescale_actions=false
+expect 2 "has env.rescale_actions = false and the action box Box(1, [-2, 2]): the exported policy clips to [-1, 1]" -- \
+  "$FINERL" export --run "$T/raw" --format json --out "$T/e.json"
 cp -r "$T/acerac" "$T/nockpt" && rm -f "$T/nockpt/checkpoints/"*.ckpt
 expect 1 "run '$T/nockpt' has no checkpoint ($T/nockpt/checkpoints/latest.ckpt)" -- \
   "$FINERL" export --run "$T/nockpt" --format json --out "$T/e.json"
