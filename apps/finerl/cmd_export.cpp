@@ -12,6 +12,7 @@
 #include "finerl/algo/policy_torchscript.hpp"
 #include "finerl/core/archive.hpp"
 #include "finerl/core/error.hpp"
+#include "finerl/core/time_scaling.hpp"
 #include "finerl/env/wrappers.hpp"
 #include "help_text.hpp"
 #include "output_check.hpp"
@@ -23,6 +24,7 @@ namespace {
 struct ExportArgs {
   std::string run, checkpoint = "best", format, out, name_space = "finerl_policy";
   double ar1_alpha = 0.0, ar1_std = 0.0;
+  bool ar1_from_run = false;
   const CLI::Option* ar1_alpha_option = nullptr;
   const CLI::Option* ar1_std_option = nullptr;
   const CLI::Option* namespace_option = nullptr;
@@ -78,9 +80,14 @@ int run_export(const ExportArgs& a) {
     for (const auto* o : {a.ar1_alpha_option, a.ar1_std_option, a.namespace_option})
       if (a.given(o))
         throw UsageError(o->get_name() + " applies to --format header only, not --format " + a.format);
+    if (a.ar1_from_run)
+      throw UsageError("--ar1-from-run applies to --format header only, not --format " + a.format);
   }
   if (a.given(a.ar1_alpha_option) != a.given(a.ar1_std_option))
     throw UsageError("--ar1-alpha and --ar1-std go together (the AR(1) behaviour noise needs both)");
+  if (a.ar1_from_run && a.given(a.ar1_alpha_option))
+    throw UsageError(
+        "--ar1-from-run takes alpha and std from the run: give it or --ar1-alpha/--ar1-std, not both");
   check_writable(a.out, "--out");
 
   LoadedRun r = load_run(a.run, a.checkpoint);
@@ -93,6 +100,19 @@ int run_export(const ExportArgs& a) {
     opts.name_space = a.name_space;
     opts.source = source;
     if (a.given(a.ar1_alpha_option)) opts.ar1 = Ar1HeaderNoise{a.ar1_alpha, a.ar1_std};
+    if (a.ar1_from_run) {
+      // The run's own behaviour noise: config values are base (d = 1) values, alpha per step is alpha^(1/d).
+      if (r.algo != "acerac" && r.algo != "acerac2020")
+        throw UsageError("--ar1-from-run needs an acerac or acerac2020 run (AR(1) behaviour noise), not '" +
+                         r.algo + "'; give --ar1-alpha and --ar1-std instead");
+      const double alpha = r.config.get_double(r.algo + ".alpha", 0.0, Range::half_open(0.0, 1.0));
+      const double sd = r.config.get_double(r.algo + ".std", 0.0, Range::positive());
+      opts.ar1 = Ar1HeaderNoise{TimeScaling{p.time_divisor}.alpha(alpha), sd};
+      std::printf(
+          "AR(1) behaviour noise from the run: alpha = %s.alpha^(1/%d) = %.6g per step, std = %s.std = "
+          "%.6g\n",
+          r.algo.c_str(), p.time_divisor, opts.ar1->alpha, r.algo.c_str(), sd);
+    }
     write_file_atomic(a.out, policy_header(p, opts));
   } else {
     // Saved next to the target, then renamed: a failed save leaves no partial module at --out.
@@ -128,6 +148,8 @@ const CommandRegistrar reg{
            "Header: add the AR(1) behaviour policy with this per-step noise correlation, in [0, 1)");
        a->ar1_std_option =
            sub.add_option("--ar1-std", a->ar1_std, "Header: the AR(1) noise's stationary std, > 0");
+       sub.add_flag("--ar1-from-run", a->ar1_from_run,
+                    "Header: add the AR(1) behaviour policy with the run's own noise (acerac, acerac2020)");
        return std::function<int()>([a] { return run_export(*a); });
      }}};
 

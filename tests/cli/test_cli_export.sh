@@ -29,6 +29,7 @@ train() {  # train <algo> <dir> [--set ...]
 train acerac "$T/acerac" --set acerac.memory_size=1000 --set acerac.learning_starts=100 \
   --set acerac.actor_hidden=[32,16] --set acerac.critic_hidden=[32,16] --set acerac.normalize_obs=true
 train random "$T/random"
+train td3 "$T/td3" --set td3.buffer_size=1000 --set td3.learning_starts=100 --set td3.hidden=[16,16]
 
 # The three formats.
 for f in json header torchscript; do
@@ -59,6 +60,11 @@ else echo "FAIL: the header does not compile or run"; fail=1; fi
 if grep -q "inline void behaviour(const float\* obs, float\* action, NoiseState& s) noexcept" "$T/ar1.hpp" &&
    ! grep -q "NoiseState" "$T/p.header"; then echo "ok: --ar1-* adds the behaviour policy"
 else echo "FAIL: --ar1-alpha/--ar1-std"; fail=1; fi
+if out=$("$FINERL" export --run "$T/acerac" --format header --ar1-from-run --out "$T/run_ar1.hpp" 2>&1) &&
+   [[ "$out" == *"alpha = acerac.alpha^(1/1) = 0.5 per step, std = acerac.std = 0.4"* ]] &&
+   grep -q "constexpr double kAr1Alpha = 5.0000000000000000e-01;" "$T/run_ar1.hpp"; then
+  echo "ok: --ar1-from-run takes the run's alpha^(1/d) and std"
+else echo "FAIL: --ar1-from-run: $out"; fail=1; fi
 if python3 -c "import torch" 2> /dev/null; then
   if python3 - "$T/p.torchscript" <<'PY'
 import sys, torch
@@ -82,6 +88,10 @@ expect 2 "--ar1-alpha and --ar1-std go together" -- \
   "$FINERL" export --run "$T/acerac" --format header --ar1-alpha 0.5 --out "$T/e.hpp"
 expect 2 "--ar1-alpha = 1 is out of range: must be in [0, 1)" -- \
   "$FINERL" export --run "$T/acerac" --format header --ar1-alpha 1 --ar1-std 0.2 --out "$T/e.hpp"
+expect 2 "--ar1-from-run needs an acerac or acerac2020 run (AR(1) behaviour noise), not 'td3'" -- \
+  "$FINERL" export --run "$T/td3" --format header --ar1-from-run --out "$T/e.hpp"
+expect 2 "--ar1-from-run takes alpha and std from the run: give it or --ar1-alpha/--ar1-std, not both" -- \
+  "$FINERL" export --run "$T/acerac" --format header --ar1-from-run --ar1-alpha 0.5 --ar1-std 0.1 --out "$T/e.hpp"
 expect 2 "--namespace 'my-policy' is not a C++ namespace name" -- \
   "$FINERL" export --run "$T/acerac" --format header --namespace my-policy --out "$T/e.hpp"
 expect 2 "--out $T/no/p.json: folder $T/no does not exist" -- \
