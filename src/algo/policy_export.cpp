@@ -147,8 +147,9 @@ std::string policy_header(const PolicyDescription& p, const HeaderOptions& opts)
                       : " on " + p.env + " (time divisor " + std::to_string(p.time_divisor) + ")")
     << ": forward(obs, action) maps one observation to the action the env applies";
   o << (p.rescale ? ", in the env's action units.\n" : ".\n");
-  o << "// Self-contained C++17: no allocation, no exceptions, only the standard library. Compile with\n"
-       "// optimisation (-O2 or -O3, plus -march=native to let the layer loops use the CPU's vector units).\n"
+  o << "// Self-contained C++17: no allocation, no exceptions, only the standard library. Compile with -O3 "
+       "and\n"
+       "// the target's -march (e.g. -march=native): the layer loops then use the CPU's vector units.\n"
        "#pragma once\n\n#include <cmath>\n#include <cstdint>\n\n";
   o << "namespace " << opts.name_space << " {\n\n";
   o << "constexpr const char kAlgo[] = \"" << p.algo << "\";\n";
