@@ -41,6 +41,15 @@ PolicyDescription run_policy(const LoadedRun& r, const std::string& run_dir) {
         "' agent, whose policy cannot be exported: export needs a flat agent whose deterministic "
         "policy is one feed-forward network (acer, acer-n, acerac, acerac2020, susacer, sac, td3, "
         "ppo, cdau)");
+  // The policy maps the env's observation; with env.velocity_scale the env scaled the velocity entries first,
+  // which the exported forms do not reproduce yet: refuse rather than export a policy fed the wrong inputs.
+  const double velocity_scale = r.config.get_double("env.velocity_scale", 1.0);
+  if (velocity_scale != 1.0)
+    throw UsageError(
+        "run '" + run_dir + "' was trained with env.velocity_scale = " + std::to_string(velocity_scale) +
+        " (a MuJoCo preset such as acerac/mujoco): the exported policy would need that observation "
+        "scaling, which export does not write yet (docs/deploy.md, \"Limits\"); export a run "
+        "trained without it");
   PolicyDescription p = std::move(*desc);
   const EnvSpec& spec = r.env->spec();
   p.env = r.env_name;

@@ -101,6 +101,11 @@ expect 2 "--format: onnx not in {torchscript,header,json}" -- \
 train acer "$T/raw" --set acer.memory_size=500 --set env.rescale_actions=false
 expect 2 "has env.rescale_actions = false and the action box Box(1, [-2, 2]): the exported policy clips to [-1, 1]" -- \
   "$FINERL" export --run "$T/raw" --format json --out "$T/e.json"
+"$FINERL" train --algo acer --env Hopper --steps 200 --seed 1 --out "$T/velscale" --set train.progress=none \
+  --set train.eval_every=100 --set train.eval_episodes=1 --set acer.memory_size=500 --set env.velocity_scale=0.1 \
+  > /dev/null || { echo "FAIL: training with env.velocity_scale"; exit 1; }
+expect 2 "was trained with env.velocity_scale = 0.100000" -- \
+  "$FINERL" export --run "$T/velscale" --format header --out "$T/e.hpp"
 cp -r "$T/acerac" "$T/nockpt" && rm -f "$T/nockpt/checkpoints/"*.ckpt
 expect 1 "run '$T/nockpt' has no checkpoint ($T/nockpt/checkpoints/latest.ckpt)" -- \
   "$FINERL" export --run "$T/nockpt" --format json --out "$T/e.json"
