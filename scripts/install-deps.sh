@@ -13,6 +13,7 @@ PKGS=(
   libbox2d-dev                                      # Box2D 2.4.1: the Platforms goal task
   python3 python3-numpy python3-matplotlib   # reports (Debian's /usr/bin/python3, no PyPI)
   pybind11-dev python3-dev python3-pytest    # the Python module (python/) and its tests
+  python3-torch                              # the export test loads TorchScript policies with torch.jit.load
   clang-16 libclang-rt-16-dev llvm-16        # make fuzz: libFuzzer + sanitizer runtimes, llvm-symbolizer
   slurm-wlm munge                            # the Slurm test (tests/slurm): slurmctld, slurmd, client commands
 )

@@ -65,14 +65,33 @@ if out=$("$FINERL" export --run "$T/acerac" --format header --ar1-from-run --out
    grep -q "constexpr double kAr1Alpha = 5.0000000000000000e-01;" "$T/run_ar1.hpp"; then
   echo "ok: --ar1-from-run takes the run's alpha^(1/d) and std"
 else echo "FAIL: --ar1-from-run: $out"; fail=1; fi
-if python3 -c "import torch" 2> /dev/null; then
-  if python3 - "$T/p.torchscript" <<'PY'
-import sys, torch
+# Debian's python3-torch (optional): torch.jit.load runs the TorchScript file, and its actions equal a numpy forward
+# over the JSON export's weights (normaliser, tanh layers, clip, rescaling) on random observations.
+PY=python3; [ -x /usr/bin/python3 ] && PY=/usr/bin/python3
+if "$PY" -c "import torch" 2> /dev/null; then
+  if "$PY" - "$T/p.torchscript" "$T/p.json" <<'PYCODE'
+import json, sys
+import numpy as np, torch
 m = torch.jit.load(sys.argv[1])
-a = m(torch.zeros(4, 3))
-assert a.shape == (4, 1) and a.dtype == torch.float32 and bool(((a >= -2) & (a <= 2)).all())
-PY
-  then echo "ok: torch.jit.load runs the TorchScript policy"; else echo "FAIL: torch.jit.load"; fail=1; fi
+j = json.load(open(sys.argv[2]))
+rng = np.random.default_rng(0)
+obs = rng.normal(size=(64, 3)).astype(np.float32) * 3
+a = m(torch.from_numpy(obs)).detach().numpy()
+assert a.shape == (64, 1) and a.dtype == np.float32, (a.shape, a.dtype)
+n = j["normalizer"]
+x = np.clip((obs.astype(np.float64) - np.array(n["mean"])) / np.sqrt(np.array(n["var"]) + n["eps"]), -n["clip"], n["clip"])
+for l in j["layers"]:
+    x = x @ np.array(l["weight"], dtype=np.float64).T + np.array(l["bias"])
+    if l["activation"] == "tanh": x = np.tanh(x)
+x = np.clip(x, -1, 1)
+lo, hi = np.array(j["action"]["low"]), np.array(j["action"]["high"])
+ref = lo + (x + 1) / 2 * (hi - lo)
+err = float(np.abs(a - ref).max())
+assert err < 1e-5, err
+print("max |torch.jit - numpy| =", err)
+PYCODE
+  then echo "ok: torch.jit.load runs the TorchScript policy and equals the JSON weights' forward"
+  else echo "FAIL: torch.jit.load"; fail=1; fi
 else
   echo "skip: Python torch is not installed (torch.jit.load check)"
 fi
