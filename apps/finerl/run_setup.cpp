@@ -22,12 +22,18 @@ RunParts build_run(Config& cfg, const EnvMaker& make) {
   if (cfg.has("run.algo"))
     for (const auto& [key, value] : find_agent(cfg.get_string("run.algo", "")).config_defaults)
       if (!cfg.has(key)) cfg.set(key, value);
-  const EnvOptions eo = env_options_from_config(cfg);  // the library's reader: every env.* key, one range
-  p.time_divisor = eo.time_divisor;
+  // The preset depends on d, and may set env.* keys itself (the <algo>/mujoco presets set env.velocity_scale):
+  // read d alone first (a getter records its default, which a preset could then not override), merge the
+  // preset, then read every env.* key.
+  p.time_divisor = cfg.has("env.time_divisor") ? env_options_from_config(Config(cfg)).time_divisor : 1;
   if (!p.preset.empty()) {
     const Config preset = preset_config(p.preset, p.env_name, p.time_divisor);  // UsageError if unknown
+    if (preset.has("env.time_divisor"))
+      throw UsageError("preset '" + p.preset + "' sets env.time_divisor, which selects the preset's values: " +
+                       "presets give base values for every d");
     cfg.merge_defaults(preset);
   }
+  const EnvOptions eo = env_options_from_config(cfg);  // the library's reader: every env.* key, one range
   if (!cfg.has("run.algo"))
     throw UsageError("no algorithm: pass --algo (finerl list algos) or set run.algo in the --config file");
   p.algo = cfg.get_string("run.algo", "");

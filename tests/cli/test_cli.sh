@@ -144,6 +144,16 @@ expect 2 "env.goal_view = tree is not allowed: must be one of flat, hierarchy" -
   [ -s "$T/hview.png" ] && echo "ok: env.goal_view=hierarchy trains and renders on Drawbridge" ||
   { echo "FAIL: env.goal_view=hierarchy on Drawbridge"; fail=1; }
 
+# A preset's env.* keys apply (acerac/mujoco sets env.velocity_scale), and --set still overrides them.
+"$FINERL" train --algo acerac --preset acerac/mujoco --env Hopper --steps 1 --out "$T/mjp" $Q 2>/dev/null &&
+  grep -q "velocity_scale: 0.1" "$T/mjp/config.yaml" &&
+  "$FINERL" train --algo acerac --preset acerac/mujoco --env Hopper --steps 1 --set env.velocity_scale=1 \
+    --out "$T/mjp1" $Q 2>/dev/null && grep -q "velocity_scale: 1" "$T/mjp1/config.yaml" &&
+  echo "ok: a preset's env keys apply, --set overrides them" ||
+  { echo "FAIL: preset env keys"; fail=1; }
+expect 2 "env.velocity_scale applies to the MuJoCo tasks" -- \
+  "$FINERL" train --algo acerac --preset acerac/mujoco --env Pendulum --steps 1 --out "$T/a"
+
 # The hierarchies: --algo hac/hits set env.goal_view = hierarchy; a task preset refuses other tasks; HiTS is
 # 2 levels; a short HAC run with ASRD trains, reports the SRD and renders its live subgoal.
 expect 2 "preset 'hac/drawbridge' is for the task Drawbridge, not Platforms" -- \
