@@ -61,6 +61,10 @@ MujocoEnv::MujocoEnv(MujocoTaskSpec task, const EnvOptions& opts) : task_(std::m
   if (opts.max_episode_steps < -1)
     throw ConfigError("env.max_episode_steps = " + std::to_string(opts.max_episode_steps) +
                       ": must be -1 (default), 0 (no limit) or positive");
+  // Checked before the model exists: a constructor that throws runs no destructor.
+  if (!(opts.velocity_scale > 0.0) || !std::isfinite(opts.velocity_scale))
+    throw ConfigError("env.velocity_scale = " + std::to_string(opts.velocity_scale) +
+                      " is out of range: must be finite and > 0");
   m_ = load_mjcf_string(task_.xml, task_.id);
   d_ = mj_makeData(m_);
   const int dv = opts.time_divisor;
@@ -84,9 +88,6 @@ MujocoEnv::MujocoEnv(MujocoTaskSpec task, const EnvOptions& opts) : task_(std::m
   ctrl_.assign(m_->nu, 0.0);
   raw_action_.assign(m_->nu, 0.0);
   ctrl_cost_on_raw_action_ = opts.ctrl_cost_on_raw_action;
-  if (!(opts.velocity_scale > 0.0) || !std::isfinite(opts.velocity_scale))
-    throw ConfigError("env.velocity_scale = " + std::to_string(opts.velocity_scale) +
-                      " is out of range: must be finite and > 0");
   velocity_scale_ = opts.velocity_scale;
   velocity_begin_ = m_->nq - task_.obs_qpos_skip;
   obs_d_.assign(task_.obs_dim, 0.0);
