@@ -29,7 +29,8 @@ RunParts build_run(Config& cfg, const EnvMaker& make) {
   if (!p.preset.empty()) {
     const Config preset = preset_config(p.preset, p.env_name, p.time_divisor);  // UsageError if unknown
     if (preset.has("env.time_divisor"))
-      throw UsageError("preset '" + p.preset + "' sets env.time_divisor, which selects the preset's values: " +
+      throw UsageError("preset '" + p.preset +
+                       "' sets env.time_divisor, which selects the preset's values: " +
                        "presets give base values for every d");
     cfg.merge_defaults(preset);
   }
