@@ -173,6 +173,7 @@ struct AcerCore {
   const std::string name;  // registry name, also the config section
   const CommonConfig cfg;
   const int obs_dim, act_dim, behaviour_dim, critic_extra_inputs;
+  const bool tanh_hidden;  // cfg.activation == "tanh": the saturation diagnostics apply
   nn::Mlp actor{nullptr}, critic{nullptr};
   // Their parameters and gradients, each in one flat buffer (nn/flat_params.hpp): LibTorch's autograd writes
   // the gradients, DenseAdam steps the whole network at once, and acting runs the actor on the engine.

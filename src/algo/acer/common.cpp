@@ -125,7 +125,8 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
       obs_dim(static_cast<int>(ctx.spec.observation.dim())),
       act_dim(static_cast<int>(ctx.spec.action.dim())),
       behaviour_dim(behaviour_dim_),
-      critic_extra_inputs(critic_extra_inputs_) {
+      critic_extra_inputs(critic_extra_inputs_),
+      tanh_hidden(cfg.activation == "tanh") {
   const auto act = nn::parse_activation(cfg.activation);
   const auto init = nn::parse_init(cfg.init);
   auto gen = nn::make_generator(Rng::derive(ctx.seed, name + "/init").next_u64());
@@ -225,7 +226,7 @@ void AcerCore::note_acting(std::span<const float> action) {
   // |tanh| >= tanh(2) = 0.964: the unit passes less than 7 % of its gradient (1 - tanh^2 < 0.071).
   constexpr float kSaturated = 0.96402758f;
   ++acting.steps;
-  if (cfg.activation == "tanh")
+  if (tanh_hidden)
     for (size_t l = 0; l < acting.saturated.size(); ++l)
       for (int64_t u = 0; u < cfg.actor_hidden[l]; ++u)  // batch 1: row 0 of layer l's output
         acting.saturated[l] += std::abs(act_tape.output[l][static_cast<size_t>(u)]) >= kSaturated;
@@ -300,7 +301,7 @@ void AcerCore::add_diagnostics(UpdateStats& s) {
   // docs/algorithms.md, "Diagnostics". Acting counts since the last update (0 when there was none).
   const double steps = static_cast<double>(std::max<int64_t>(1, acting.steps));
   const double dims = steps * act_dim;
-  if (cfg.activation == "tanh") {
+  if (tanh_hidden) {
     double units = 0.0, saturated = 0.0;
     for (size_t l = 0; l < acting.saturated.size(); ++l) {
       units += steps * static_cast<double>(cfg.actor_hidden[l]);
