@@ -45,11 +45,13 @@ class Env(_EnvBase):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, name, time_divisor=1, *, max_episode_steps=-1, rescale_actions=True,
-                 goal_view="flat", render_mode=None, width=480, height=480):
+                 goal_view="flat", velocity_scale=1.0, ctrl_cost_on_raw_action=False, render_mode=None,
+                 width=480, height=480):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode = {render_mode!r}: must be None or 'rgb_array'")
-        self._env = _finerl.Env(name, time_divisor, max_episode_steps, rescale_actions, goal_view, width,
-                                height)
+        self._env = _finerl.Env(name, time_divisor, max_episode_steps, rescale_actions, goal_view,
+                                velocity_scale=velocity_scale, ctrl_cost_on_raw_action=ctrl_cost_on_raw_action,
+                                render_width=width, render_height=height)
         self.render_mode = render_mode
         self.observation_space = box(self._env.observation_low, self._env.observation_high)
         self.action_space = box(self._env.action_low, self._env.action_high)
@@ -59,7 +61,9 @@ class Env(_EnvBase):
         limit = self._env.max_episode_steps
         self.spec = EnvSpec(self._env.id, limit if limit > 0 else None, self._env.time_divisor, dt,
                             {"time_divisor": time_divisor, "max_episode_steps": max_episode_steps,
-                             "rescale_actions": rescale_actions, "goal_view": goal_view})
+                             "rescale_actions": rescale_actions, "goal_view": goal_view,
+                             "velocity_scale": velocity_scale,
+                             "ctrl_cost_on_raw_action": ctrl_cost_on_raw_action})
         self._np_random_fallback = None
 
     @property
@@ -70,6 +74,14 @@ class Env(_EnvBase):
     @property
     def time_divisor(self) -> int:
         return self._env.time_divisor
+
+    @property
+    def obs_scale(self) -> np.ndarray | None:
+        """The factor each observation entry was multiplied by (float64, shape (obs_dim,)), or None when the
+        env does not scale its observation. Set by ``velocity_scale``: the raw observation is ``obs /
+        obs_scale``, which is what a policy exported by ``finerl export`` takes (docs/deploy.md)."""
+        scale = self._env.obs_scale
+        return scale if scale.size else None
 
     def reset(self, *, seed=None, options=None):
         """Starts an episode: ``(obs, info)``. A seed fully determines the initial state; later resets
@@ -118,7 +130,9 @@ class Env(_EnvBase):
 def make_env(name, time_divisor=1, **options) -> Env:
     """A registered task (``finerl.list_envs()``) at time divisor d. Options: ``max_episode_steps`` (-1: the
     task's limit x d, 0: none), ``rescale_actions`` (True: actions in [-1, 1]), ``goal_view`` ('flat' |
-    'hierarchy', goal tasks), ``render_mode`` (None | 'rgb_array'), ``width``, ``height``."""
+    'hierarchy', goal tasks), ``velocity_scale`` (MuJoCo tasks: the observation's velocities x k, default 1),
+    ``ctrl_cost_on_raw_action`` (MuJoCo tasks: the control cost charges the unclipped action),
+    ``render_mode`` (None | 'rgb_array'), ``width``, ``height``."""
     return Env(name, time_divisor, **options)
 
 

@@ -198,24 +198,32 @@ py::array_t<float> copy_to_numpy(std::span<const float> v) {
 }
 
 EnvOptions env_options(int time_divisor, int max_episode_steps, bool rescale_actions,
-                       const std::string& goal_view) {
+                       const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action) {
   Config c;  // the config keys' own reader, so that ranges and messages are those of env.*
   c.set("env.time_divisor", std::to_string(time_divisor));
   c.set("env.max_episode_steps", std::to_string(max_episode_steps));
   c.set("env.rescale_actions", rescale_actions ? "true" : "false");
   c.set("env.goal_view", goal_view);
+  // format_double round-trips exactly (std::to_string would print 1e-7 as 0.000000), and NaN/inf become the
+  // YAML spellings the key's reader refuses as "not a finite number".
+  c.set("env.velocity_scale", format_double(velocity_scale));
+  c.set("env.ctrl_cost_on_raw_action", ctrl_cost_on_raw_action ? "true" : "false");
   return env_options_from_config(c);
 }
 
 void bind_env(py::module_& m) {
   py::class_<NativeEnv>(m, "Env")
       .def(py::init([](const std::string& name, int time_divisor, int max_episode_steps, bool rescale_actions,
-                       const std::string& goal_view, int render_width, int render_height) {
-             return NativeEnv(name, env_options(time_divisor, max_episode_steps, rescale_actions, goal_view),
+                       const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action,
+                       int render_width, int render_height) {
+             return NativeEnv(name,
+                              env_options(time_divisor, max_episode_steps, rescale_actions, goal_view,
+                                          velocity_scale, ctrl_cost_on_raw_action),
                               render_width, render_height);
            }),
            py::arg("name"), py::arg("time_divisor") = 1, py::arg("max_episode_steps") = -1,
-           py::arg("rescale_actions") = true, py::arg("goal_view") = "flat", py::arg("render_width") = 480,
+           py::arg("rescale_actions") = true, py::arg("goal_view") = "flat", py::arg("velocity_scale") = 1.0,
+           py::arg("ctrl_cost_on_raw_action") = false, py::arg("render_width") = 480,
            py::arg("render_height") = 480)
       .def("reset", &NativeEnv::reset, py::arg("seed") = py::none())
       .def("step", &NativeEnv::step, py::arg("action"))
@@ -233,18 +241,29 @@ void bind_env(py::module_& m) {
                              [](const NativeEnv& e) { return box_bound(e.spec().observation.high); })
       .def_property_readonly("action_low", [](const NativeEnv& e) { return box_bound(e.spec().action.low); })
       .def_property_readonly("action_high",
-                             [](const NativeEnv& e) { return box_bound(e.spec().action.high); });
+                             [](const NativeEnv& e) { return box_bound(e.spec().action.high); })
+      // Empty when the env does not scale its observation, else one factor per entry (env.velocity_scale).
+      .def_property_readonly("obs_scale", [](const NativeEnv& e) {
+        const auto& s = e.spec().obs_scale;
+        py::array_t<double> out(static_cast<py::ssize_t>(s.size()));
+        if (!s.empty()) std::memcpy(out.mutable_data(), s.data(), s.size() * sizeof(double));
+        return out;
+      });
 
   m.def("list_envs", &list_envs, "Canonical names of the registered tasks, sorted");
   m.def(
       "rollout",
       [](const std::string& name, const py::handle& actions, uint64_t seed, int time_divisor,
-         int max_episode_steps, bool rescale_actions, const std::string& goal_view) {
-        return rollout(name, env_options(time_divisor, max_episode_steps, rescale_actions, goal_view), seed,
-                       actions);
+         int max_episode_steps, bool rescale_actions, const std::string& goal_view, double velocity_scale,
+         bool ctrl_cost_on_raw_action) {
+        return rollout(name,
+                       env_options(time_divisor, max_episode_steps, rescale_actions, goal_view,
+                                   velocity_scale, ctrl_cost_on_raw_action),
+                       seed, actions);
       },
       py::arg("name"), py::arg("actions"), py::arg("seed") = 0, py::arg("time_divisor") = 1,
-      py::arg("max_episode_steps") = -1, py::arg("rescale_actions") = true, py::arg("goal_view") = "flat");
+      py::arg("max_episode_steps") = -1, py::arg("rescale_actions") = true, py::arg("goal_view") = "flat",
+      py::arg("velocity_scale") = 1.0, py::arg("ctrl_cost_on_raw_action") = false);
 }
 
 }  // namespace finerl::python

@@ -169,3 +169,89 @@ def test_goal_tasks_and_their_views():
     assert "success" in info
     with pytest.raises(finerl.UsageError, match="env.goal_view"):
         finerl.make_env("Hopper", goal_view="hierarchy")
+
+
+def test_velocity_scale_multiplies_exactly_the_velocity_entries():
+    # Hopper's observation: qpos[1:] (5 entries), then qvel (6); velocity_scale multiplies the qvel block only
+    # and leaves the physics and rewards alone (docs/envs.md).
+    plain = finerl.make_env("Hopper")
+    scaled = finerl.make_env("Hopper", velocity_scale=0.1)
+    assert plain.obs_scale is None
+    assert scaled.obs_scale.dtype == np.float64
+    np.testing.assert_array_equal(scaled.obs_scale, [1.0] * 5 + [0.1] * 6)
+
+    def check(raw, obs):
+        np.testing.assert_array_equal(obs[:5], raw[:5])
+        # Scaled in double before the float32 cast, so equal to float32 rounding.
+        np.testing.assert_allclose(obs[5:], 0.1 * raw[5:].astype(np.float64), rtol=1e-6, atol=1e-9)
+
+    o_plain, _ = plain.reset(seed=3)
+    o_scaled, _ = scaled.reset(seed=3)
+    check(o_plain, o_scaled)
+    actions = np.random.default_rng(4).uniform(-1, 1, size=(50, 3)).astype(np.float32)
+    observations = [o_scaled]
+    for a in actions:
+        o_plain, r_plain, term_plain, trunc_plain, _ = plain.step(a)
+        o_scaled, r_scaled, term_scaled, trunc_scaled, _ = scaled.step(a)
+        check(o_plain, o_scaled)
+        assert r_scaled == r_plain and (term_scaled, trunc_scaled) == (term_plain, trunc_plain)
+        observations.append(o_scaled)
+        if term_plain or trunc_plain:
+            break
+    assert np.abs(np.array(observations)[:, 5:]).max() > 0.1  # the velocities are not trivially small
+    # The C++ loop with the same option gives the same episode.
+    ref = finerl.rollout("Hopper", actions, seed=3, velocity_scale=0.1)
+    np.testing.assert_array_equal(np.array(observations), ref["obs"])
+    # spec.make() reproduces the option.
+    assert scaled.spec.kwargs["velocity_scale"] == 0.1
+    again = scaled.spec.make()
+    np.testing.assert_array_equal(again.obs_scale, scaled.obs_scale)
+    np.testing.assert_array_equal(again.reset(seed=3)[0], scaled.reset(seed=3)[0])
+
+
+def test_mujoco_options_are_refused_elsewhere_and_checked():
+    with pytest.raises(finerl.UsageError, match="env.velocity_scale applies to the MuJoCo tasks"):
+        finerl.make_env("Pendulum", velocity_scale=0.1)
+    with pytest.raises(finerl.UsageError, match="env.ctrl_cost_on_raw_action applies to the MuJoCo tasks"):
+        finerl.make_env("Pendulum", ctrl_cost_on_raw_action=True)
+    assert finerl.make_env("Pendulum", velocity_scale=1.0).obs_scale is None  # the default is no option
+    with pytest.raises(finerl.ConfigError, match=r"env.velocity_scale = 0 is out of range"):
+        finerl.make_env("Hopper", velocity_scale=0)
+    with pytest.raises(finerl.ConfigError, match=r"env.velocity_scale = -0.5 is out of range"):
+        finerl.make_env("Hopper", velocity_scale=-0.5)
+    with pytest.raises(finerl.ConfigError, match=r"env.velocity_scale = .nan is not a finite number"):
+        finerl.make_env("Hopper", velocity_scale=float("nan"))
+    with pytest.raises(finerl.UsageError, match="env.velocity_scale"):
+        finerl.rollout("Pendulum", np.zeros((1, 1), np.float32), velocity_scale=0.1)
+    # A small factor reaches the env exactly (not printed to 6 decimals on the way).
+    np.testing.assert_array_equal(finerl.make_env("Hopper", velocity_scale=1e-7).obs_scale[5:], [1e-7] * 6)
+
+
+def test_ctrl_cost_on_raw_action_charges_the_unclipped_action():
+    clipped = finerl.make_env("HalfCheetah")
+    raw = finerl.make_env("HalfCheetah", ctrl_cost_on_raw_action=True)
+    clipped.reset(seed=2)
+    raw.reset(seed=2)
+    inside = np.full(6, 0.5, np.float32)
+    oc, r_inside, *_ = clipped.step(inside)
+    orw, rr, *_ = raw.step(inside)
+    assert rr == r_inside  # an action in the box is charged the same
+    np.testing.assert_array_equal(orw, oc)
+    outside = np.full(6, 2.0, np.float32)  # the box is [-1, 1]: the simulation applies 1.0
+    state = raw.get_state()
+    oc, rc, *_, info_c = clipped.step(outside)
+    orw, rr, *_, info_r = raw.step(outside)
+    np.testing.assert_array_equal(orw, oc)  # the same physics
+    assert rr < rc
+    # HalfCheetah's control weight 0.1 (d = 1): 0.1 * 6 * (2^2 - 1^2) more cost.
+    assert rr - rc == pytest.approx(-1.8, abs=1e-9)
+    assert info_r["reward_ctrl"] == pytest.approx(-2.4, abs=1e-9)
+    assert info_c["reward_ctrl"] == pytest.approx(-0.6, abs=1e-9)
+    # spec.make() and rollout keep the option.
+    assert raw.spec.kwargs["ctrl_cost_on_raw_action"] is True
+    again = raw.spec.make()
+    again.reset(seed=2)
+    again.set_state(state)
+    assert again.step(outside)[1] == rr
+    ref = finerl.rollout("HalfCheetah", np.stack([inside, outside]), seed=2, ctrl_cost_on_raw_action=True)
+    np.testing.assert_array_equal(ref["rewards"], [r_inside, rr])

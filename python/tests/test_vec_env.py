@@ -107,3 +107,26 @@ def test_errors():
         vec.step(np.zeros(2, np.float32))
     with pytest.raises(ValueError, match="2 seeds"):
         finerl.make_vec_env("Pendulum", 3).reset(seed=[1, 2])
+
+
+@pytest.mark.parametrize("options", [{"velocity_scale": 0.1}, {"ctrl_cost_on_raw_action": True}])
+def test_mujoco_options_reach_every_copy(options):
+    name = "Hopper" if "velocity_scale" in options else "HalfCheetah"
+    vec = finerl.make_vec_env(name, 2, threads=2, **options)
+    single = [finerl.make_env(name, **options) for _ in range(2)]
+    assert vec.spec.kwargs.items() >= options.items()  # vec.spec.make() builds the same single env
+    obs, _ = vec.reset(seed=7)
+    for i, e in enumerate(single):
+        np.testing.assert_array_equal(obs[i], e.reset(seed=7 + i)[0])
+    # Out of the box, so that the control cost on the raw action differs from the applied one.
+    actions = np.random.default_rng(1).uniform(-2, 2, size=(20, *vec.action_space.shape)).astype(np.float32)
+    for a in actions:
+        obs, rewards, terminated, truncated, _ = vec.step(a)
+        for i, e in enumerate(single):
+            o, r, term, trunc, _ = e.step(a[i])
+            np.testing.assert_array_equal(obs[i], o)
+            assert rewards[i] == r and terminated[i] == term and truncated[i] == trunc
+        if terminated.any() or truncated.any():
+            break
+    with pytest.raises(finerl.UsageError, match="applies to the MuJoCo tasks"):
+        finerl.make_vec_env("Pendulum", 2, **options)
