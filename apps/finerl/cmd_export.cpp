@@ -41,18 +41,10 @@ PolicyDescription run_policy(const LoadedRun& r, const std::string& run_dir) {
         "' agent, whose policy cannot be exported: export needs a flat agent whose deterministic "
         "policy is one feed-forward network (acer, acer-n, acerac, acerac2020, susacer, sac, td3, "
         "ppo, cdau)");
-  // The policy maps the env's observation; with env.velocity_scale the env scaled the velocity entries first,
-  // which the exported forms do not reproduce yet: refuse rather than export a policy fed the wrong inputs.
-  const double velocity_scale = r.config.get_double("env.velocity_scale", 1.0);
-  if (velocity_scale != 1.0)
-    throw UsageError(
-        "run '" + run_dir + "' was trained with env.velocity_scale = " + std::to_string(velocity_scale) +
-        " (a MuJoCo preset such as acerac/mujoco): the exported policy would need that observation "
-        "scaling, which export does not write yet (docs/deploy.md, \"Limits\"); export a run "
-        "trained without it");
   PolicyDescription p = std::move(*desc);
   const EnvSpec& spec = r.env->spec();
   p.env = r.env_name;
+  p.obs_scale = spec.obs_scale;  // env.velocity_scale: the deployed policy takes the raw observation
   p.time_divisor = spec.time_divisor;
   p.control_period = spec.dt;
   if (const auto* rescale = dynamic_cast<const RescaleAction*>(r.env.get())) {
@@ -77,6 +69,7 @@ std::string describe(const PolicyDescription& p) {
   std::string s = std::to_string(p.obs_dim);
   for (const auto& L : p.layers) s += " -> " + std::to_string(L.out);
   if (!p.layers.empty() && p.layers.size() > 1) s += " (" + to_string(p.layers.front().activation) + ")";
+  s += p.obs_scale.empty() ? "" : ", the env's observation scaling";
   s += p.normalizer ? ", observation normaliser" : "";
   s += ", output " + to_string(p.output);
   s += p.rescale ? ", rescaled to the env's action box" : "";

@@ -75,6 +75,14 @@ void validate_policy(const PolicyDescription& p) {
   if (p.obs_dim < 1) throw UsageError("policy obs_dim = " + std::to_string(p.obs_dim) + " must be >= 1");
   if (p.act_dim < 1) throw UsageError("policy act_dim = " + std::to_string(p.act_dim) + " must be >= 1");
   if (p.layers.empty()) throw UsageError("policy has no layers");
+  if (!p.obs_scale.empty()) {
+    check_size(p.obs_scale.size(), static_cast<size_t>(p.obs_dim), "policy obs_scale",
+               "obs_dim = " + std::to_string(p.obs_dim) + " (or none)");
+    for (size_t i = 0; i < p.obs_scale.size(); ++i)
+      if (!std::isfinite(p.obs_scale[i]) || !(p.obs_scale[i] > 0.0))
+        throw UsageError("policy obs_scale[" + std::to_string(i) + "] = " + std::to_string(p.obs_scale[i]) +
+                         " must be finite and > 0");
+  }
   if (p.normalizer) {
     const auto& n = *p.normalizer;
     const auto d = static_cast<size_t>(p.obs_dim);
@@ -134,11 +142,14 @@ void validate_policy(const PolicyDescription& p) {
 
 void policy_forward(const PolicyDescription& p, const float* obs, float* action) {
   std::vector<float> x(obs, obs + p.obs_dim), y;
+  if (!p.obs_scale.empty())  // the env's own scaling (MujocoEnv: double, then float)
+    for (size_t i = 0; i < x.size(); ++i)
+      x[i] = static_cast<float>(static_cast<double>(obs[i]) * p.obs_scale[i]);
   if (p.normalizer) {
     const auto& n = *p.normalizer;
     for (size_t i = 0; i < x.size(); ++i)
-      x[i] =
-          static_cast<float>(std::clamp((obs[i] - n.mean[i]) / std::sqrt(n.var[i] + n.eps), -n.clip, n.clip));
+      x[i] = static_cast<float>(
+          std::clamp((static_cast<double>(x[i]) - n.mean[i]) / std::sqrt(n.var[i] + n.eps), -n.clip, n.clip));
   }
   for (const auto& L : p.layers) {
     y.assign(static_cast<size_t>(L.out), 0.0f);

@@ -174,6 +174,10 @@ std::string policy_header(const PolicyDescription& p, const HeaderOptions& opts)
   o << "};\n\nnamespace detail {\n\n" << kKernels << "\n";
 
   // Constants.
+  if (!p.obs_scale.empty()) {
+    o << "// The env's observation scaling (env.velocity_scale): forward() takes the raw observation.\n";
+    write_array(o, "double", "kObsScale", p.obs_scale, double_literal);
+  }
   if (p.normalizer) {
     const auto& n = *p.normalizer;
     std::vector<double> sd(n.var.size());
@@ -212,9 +216,17 @@ std::string policy_header(const PolicyDescription& p, const HeaderOptions& opts)
        "obs, float* u) "
        "noexcept {\n";
   std::string x = "obs";
+  if (!p.obs_scale.empty()) {
+    o << "  float s[kObsDim];\n  for (int i = 0; i < kObsDim; ++i) s[i] = "
+         "static_cast<float>(static_cast<double>"
+         "(obs[i]) * kObsScale[i]);\n";
+    x = "s";
+  }
   if (p.normalizer) {
     o << "  float x[kObsDim];\n  for (int i = 0; i < kObsDim; ++i) {\n"
-         "    const double z = (static_cast<double>(obs[i]) - kObsMean[i]) / kObsStd[i];\n"
+         "    const double z = (static_cast<double>("
+      << x
+      << "[i]) - kObsMean[i]) / kObsStd[i];\n"
          "    x[i] = static_cast<float>(z < -kObsClip ? -kObsClip : (z > kObsClip ? kObsClip : z));\n  }\n";
     x = "x";
   }
@@ -307,10 +319,15 @@ std::string policy_json(const PolicyDescription& p, const std::string& source) {
   j["obs_dim"] = p.obs_dim;
   j["act_dim"] = p.act_dim;
   j["computation"] =
+      "s = obs * obs_scale if obs_scale (the env's observation scaling; obs is the raw observation); "
       "x = clip((s - mean) / sqrt(var + eps), -clip, clip) if normalizer; for each layer: x = activation("
       "layer_norm(W x + b)) (layer_norm if present; W [out][in]); u = clamp(x, -mean_clamp, mean_clamp) if "
       "mean_clamp > 0; a = output(u) (identity | tanh | clip to [-1, 1]); a_env = low + (a + 1) / 2 * "
       "(high - low) if action.rescale";
+  if (p.obs_scale.empty())
+    j["obs_scale"] = nullptr;
+  else
+    j["obs_scale"] = p.obs_scale;
   if (p.normalizer)
     j["normalizer"] = {{"mean", p.normalizer->mean},
                        {"var", p.normalizer->var},

@@ -35,6 +35,7 @@ std::string policy_torchscript_source(const PolicyDescription& p) {
   std::ostringstream o;
   o << "def forward(self, obs: Tensor) -> Tensor:\n";
   o << "    x = obs.float()\n";
+  if (!p.obs_scale.empty()) o << "    x = (x.double() * self.obs_scale).float()\n";
   if (p.normalizer) {
     const std::string c = literal(p.normalizer->clip);
     o << "    z = (x.double() - self.obs_mean) / self.obs_std\n";
@@ -65,6 +66,7 @@ void save_policy_torchscript(const PolicyDescription& p, const std::string& path
   validate_policy(p);
   torch::NoGradGuard no_grad;
   torch::jit::Module m("FinerlPolicy");
+  if (!p.obs_scale.empty()) m.register_buffer("obs_scale", doubles(p.obs_scale));
   if (p.normalizer) {
     std::vector<double> sd(p.normalizer->var.size());
     for (size_t i = 0; i < sd.size(); ++i) sd[i] = std::sqrt(p.normalizer->var[i] + p.normalizer->eps);

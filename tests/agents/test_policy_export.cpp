@@ -60,7 +60,7 @@ Config export_config(const std::string& algo) {
   return c;
 }
 
-void train(Agent& agent, Env& env, int steps) {
+void train_with_resets(Agent& agent, Env& env, int steps) {
   const auto sched = agent.schedule();
   std::vector<float> obs, action(env.spec().action.dim());
   auto o = env.reset(5);
@@ -178,7 +178,7 @@ TEST_P(PolicyExport, DescriptionHeaderAndTorchScriptEqualTheAgentsDeterministicA
   auto env = make_env(env_name);
   const Config cfg = export_config(algo);
   auto agent = make_agent(algo, AgentContext{env->spec(), cfg, 3});
-  train(*agent, *env, 300);
+  train_with_resets(*agent, *env, 300);
   const auto desc = agent->describe_policy();
   ASSERT_TRUE(desc.has_value());
   EXPECT_EQ(desc->algo, algo);
@@ -205,10 +205,59 @@ TEST(PolicyExport, SacMeanClampIsPartOfTheDescription) {
   SacConfig cfg = SacConfig::from(export_config("sac"), env->spec());
   cfg.mean_max = 0.05;  // small enough that the clamp binds on most observations
   SacAgent agent(env->spec(), cfg, 4);
-  train(agent, *env, 200);
+  train_with_resets(agent, *env, 200);
   const auto p = with_env(*agent.describe_policy(), *env);
   EXPECT_EQ(p.mean_clamp, 0.05);
   check_exports(p, record(agent, *env, 20), "sac_clamp");
+}
+
+// env.velocity_scale: the agent saw the env's scaled observation; the exported policy takes the raw one and
+// applies the env's scale (EnvSpec::obs_scale) itself. A scaled and a raw Hopper run in lockstep from the same
+// seed with the same actions: the exports on the raw observations give the agent's actions on the scaled ones.
+TEST(PolicyExport, TheEnvsObservationScalingIsFoldedIn) {
+  EnvOptions scaled_options;
+  scaled_options.velocity_scale = 0.1;
+  auto env = make_env("Hopper", scaled_options);
+  auto raw = make_env("Hopper");
+  auto agent = make_agent("acerac", AgentContext{env->spec(), export_config("acerac"), 3});
+  train_with_resets(*agent, *env, 300);
+  PolicyDescription p = with_env(*agent->describe_policy(), *env);
+  p.obs_scale = env->spec().obs_scale;  // what finerl export does
+  ASSERT_EQ(p.obs_scale.size(), 11u);   // Hopper: qpos[1:] (5), then qvel (6)
+  EXPECT_EQ(p.obs_scale[4], 1.0);
+  EXPECT_EQ(p.obs_scale[5], 0.1);
+  EXPECT_TRUE(raw->spec().obs_scale.empty());
+  Recorded rec;
+  const size_t ad = env->spec().action.dim();
+  std::vector<float> a(ad), applied(ad), obs, raw_obs;
+  auto* rescale = dynamic_cast<RescaleAction*>(env.get());
+  ASSERT_NE(rescale, nullptr);
+  for (uint64_t episode = 0; rec.action.size() < 40 * ad; ++episode) {
+    auto o = env->reset(20 + episode);
+    auto r = raw->reset(20 + episode);
+    obs.assign(o.begin(), o.end());
+    raw_obs.assign(r.begin(), r.end());
+    for (bool done = false; !done && rec.action.size() < 40 * ad;) {
+      agent->act(obs, false, a);
+      for (size_t i = 0; i < ad; ++i) a[i] = std::clamp(a[i], -1.0f, 1.0f);
+      rescale->to_env(a, applied);
+      rec.obs.insert(rec.obs.end(), raw_obs.begin(), raw_obs.end());
+      rec.action.insert(rec.action.end(), applied.begin(), applied.end());
+      const auto s = env->step(a);
+      const auto t = raw->step(a);
+      obs.assign(s.obs.begin(), s.obs.end());
+      raw_obs.assign(t.obs.begin(), t.obs.end());
+      done = s.terminated || s.truncated;
+      ASSERT_EQ(done, t.terminated || t.truncated);
+    }
+  }
+  check_exports(p, rec, "acerac_hopper_velocity_scale");
+  // Without the scale the same exports would be fed the wrong inputs.
+  auto unscaled = p;
+  unscaled.obs_scale.clear();
+  std::vector<float> wrong(rec.action.size());
+  for (size_t k = 0; k < rec.obs.size() / 11; ++k) policy_forward(unscaled, &rec.obs[k * 11], &wrong[k * ad]);
+  EXPECT_NE(wrong, rec.action);
 }
 
 TEST(PolicyExport, AgentsThatAreNotOneNetworkDescribeNoPolicy) {

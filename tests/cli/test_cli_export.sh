@@ -48,6 +48,7 @@ assert len(j["layers"][0]["weight"]) == 32 and len(j["layers"][0]["weight"][0]) 
 assert j["normalizer"]["clip"] == 10.0 and len(j["normalizer"]["mean"]) == 3
 assert j["output"] == "clip" and j["action"] == {"rescale": True, "low": [-2.0], "high": [2.0]}
 assert abs(j["control_period"] - 0.05) < 1e-12
+assert j["obs_scale"] is None
 PY
 then echo "ok: the JSON holds the run's sizes, normaliser and bounds"; else echo "FAIL: JSON contents"; fail=1; fi
 # The header compiles on its own with every warning as an error, in a namespace of the user's choice.
@@ -123,8 +124,13 @@ expect 2 "has env.rescale_actions = false and the action box Box(1, [-2, 2]): th
 "$FINERL" train --algo acer --env Hopper --steps 200 --seed 1 --out "$T/velscale" --set train.progress=none \
   --set train.eval_every=100 --set train.eval_episodes=1 --set acer.memory_size=500 --set env.velocity_scale=0.1 \
   > /dev/null || { echo "FAIL: training with env.velocity_scale"; exit 1; }
-expect 2 "was trained with env.velocity_scale = 0.100000" -- \
-  "$FINERL" export --run "$T/velscale" --format header --out "$T/e.hpp"
+# env.velocity_scale is folded into the export: the policy takes Hopper's raw observation (docs/deploy.md).
+if out=$("$FINERL" export --run "$T/velscale" --format json --out "$T/vs.json" 2>&1) &&
+   [[ "$out" == *"the env's observation scaling"* ]] &&
+   "$FINERL" export --run "$T/velscale" --format torchscript --out "$T/vs.pt" > /dev/null &&
+   python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))["obs_scale"]; assert s == [1.0] * 5 + [0.1] * 6, s' "$T/vs.json"; then
+  echo "ok: a run trained with env.velocity_scale exports its observation scaling"
+else echo "FAIL: export of a velocity_scale run: $out"; fail=1; fi
 cp -r "$T/acerac" "$T/nockpt" && rm -f "$T/nockpt/checkpoints/"*.ckpt
 expect 1 "run '$T/nockpt' has no checkpoint ($T/nockpt/checkpoints/latest.ckpt)" -- \
   "$FINERL" export --run "$T/nockpt" --format json --out "$T/e.json"

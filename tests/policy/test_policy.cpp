@@ -99,6 +99,26 @@ TEST(PolicyHeader, ForwardEqualsTheReferenceWithNormaliserTanhAndRescaling) {
   EXPECT_GT(hi, 1.0f);
 }
 
+// The env's observation scaling (env.velocity_scale) comes first: the policy of raw observation s equals the
+// unscaled policy of s * obs_scale, and the header computes the same, normaliser included.
+TEST(PolicyHeader, ObservationScaleIsAppliedBeforeTheNormaliser) {
+  auto p = random_policy(4, {8}, 2, PolicyActivation::Tanh, 11);
+  p.normalizer = PolicyNormalizer{{0.5, -1.0, 0.0, 2.0}, {1.0, 4.0, 0.25, 9.0}, 3.0, 1e-8};
+  auto scaled = p;
+  scaled.obs_scale = {1.0, 1.0, 0.1, 0.1};
+  const auto obs = random_obs(100, 4, 12, 5.0f);
+  std::vector<float> pre = obs;
+  for (size_t k = 0; k < pre.size(); ++k)
+    pre[k] = static_cast<float>(static_cast<double>(obs[k]) * scaled.obs_scale[k % 4]);
+  const auto want = reference(p, pre);
+  EXPECT_EQ(reference(scaled, obs), want);
+  EXPECT_NE(reference(p, obs), want);  // the scale matters on these inputs
+  const auto dir = test::scratch_dir("policy_header_scale");
+  test::write_text(dir / "p.hpp", policy_header(scaled, {}));
+  ASSERT_TRUE(test::compile_driver(dir / "p.hpp", "finerl_policy", dir / "driver"));
+  expect_near_all(test::run_driver(dir / "driver", obs, dir), want, 1e-5);
+}
+
 TEST(PolicyHeader, ForwardEqualsTheReferenceWithLayerNormReluAndClip) {
   auto p = random_policy(7, {12, 10}, 4, PolicyActivation::ReLU, 3, /*layer_norm=*/true);
   p.output = PolicyOutput::Clip;
@@ -215,6 +235,11 @@ TEST(PolicyDescription, ValidationNamesTheField) {
   q.normalizer = PolicyNormalizer{{0.0, 0.0, 0.0}, {1.0, -1.0, 1.0}, 5.0, 1e-8};
   EXPECT_NE(message(q).find("policy normalizer entry 1"), std::string::npos) << message(q);
   q = p;
+  q.obs_scale = {1.0, 0.1};
+  EXPECT_EQ(message(q), "policy obs_scale has 2 entries, expected obs_dim = 3 (or none)");
+  q.obs_scale = {1.0, 0.0, 1.0};
+  EXPECT_EQ(message(q), "policy obs_scale[1] = 0.000000 must be finite and > 0");
+  q = p;
   q.rescale = true;
   q.low = {-1.0f};
   q.high = {1.0f, 1.0f};
@@ -243,6 +268,11 @@ TEST(PolicyJson, HoldsEveryNumberExactly) {
   EXPECT_EQ(j["control_period"].get<double>(), 0.008 / 3);
   EXPECT_EQ(j["output"], "tanh");
   EXPECT_EQ(j["normalizer"]["var"].get<std::vector<double>>(), p.normalizer->var);
+  EXPECT_TRUE(j["obs_scale"].is_null());
+  auto scaled = p;
+  scaled.obs_scale = {1.0, 0.1, 0.1, 1.0};
+  EXPECT_EQ(nlohmann::json::parse(policy_json(scaled))["obs_scale"].get<std::vector<double>>(),
+            scaled.obs_scale);
   EXPECT_EQ(j["action"]["low"].get<std::vector<float>>(), p.low);
   ASSERT_EQ(j["layers"].size(), 2u);
   const auto& L0 = j["layers"][0];

@@ -4,6 +4,8 @@
 // TorchScript module.
 //
 // What it computes, in order:
+//   0. s = obs * obs_scale                                      (only when the env scaled its observation,
+//      env.velocity_scale: the exported policy takes the raw observation; computed in double)
 //   1. x = clip((s - mean) / sqrt(var + eps), -clip, clip)      (only with an observation normaliser)
 //   2. for each layer: x = act(norm(W x + b)), W [out, in] row-major (torch's layout), norm an optional
 //      LayerNorm over the layer's outputs, act tanh / ReLU on hidden layers, none on the head
@@ -12,8 +14,8 @@
 //      of the ACER family and PPO, which the env clips before applying it)
 //   5. a_env = low + (a + 1) / 2 * (high - low)                  (only when the run's env rescales actions,
 //      env.rescale_actions, the default: the agent acts in [-1, 1])
-// Steps 1-4 are the agent's (Agent::describe_policy); step 5 and the run's identity are filled in by the
-// exporter from the run's env.
+// Steps 1-4 are the agent's (Agent::describe_policy); steps 0 and 5 and the run's identity are filled in by
+// the exporter from the run's env.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -53,11 +55,12 @@ struct PolicyDescription {
   PolicyOutput output = PolicyOutput::Identity;
 
   // Filled in by the exporter from the run.
-  std::string env;               // task name
-  int time_divisor = 1;          // env.time_divisor
-  double control_period = 0.0;   // seconds per env step (dt / d)
-  std::vector<float> low, high;  // the env's native action box
-  bool rescale = false;          // step 5 applies (low/high set)
+  std::vector<double> obs_scale;  // step 0 (EnvSpec::obs_scale): empty = none, else obs_dim factors > 0
+  std::string env;                // task name
+  int time_divisor = 1;           // env.time_divisor
+  double control_period = 0.0;    // seconds per env step (dt / d)
+  std::vector<float> low, high;   // the env's native action box
+  bool rescale = false;           // step 5 applies (low/high set)
 };
 
 // Layers from one flat parameter buffer in the layout of nn::Mlp / nn::DenseMlp (for each layer W [out, in]
@@ -69,7 +72,7 @@ std::vector<PolicyLayer> dense_policy_layers(int in, const std::vector<int>& hid
 
 // Throws UsageError naming the first inconsistent field ("policy layer 1: weight has 10 entries, expected
 // 64 x 64 = 4096"): sizes chained from obs_dim to act_dim, finite weights and statistics, var >= 0, clip > 0,
-// low <= high with finite bounds when rescaling.
+// obs_scale empty or obs_dim finite factors > 0, low <= high with finite bounds when rescaling.
 void validate_policy(const PolicyDescription& p);
 
 // The whole computation above on one observation (float arithmetic, double for the normaliser and the

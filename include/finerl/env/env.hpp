@@ -24,6 +24,10 @@ struct EnvSpec {
   double dt = 0.0;            // control period in seconds (base dt / time_divisor)
   int max_episode_steps = 0;  // time limit in env steps (0 = none); base limit * time_divisor
   int time_divisor = 1;
+  // The factor each entry of the env's raw observation was multiplied by before it was returned (empty: none,
+  // all 1). Set by env.velocity_scale; `finerl export` folds it into the deployed policy, which then takes the
+  // raw observation (docs/deploy.md).
+  std::vector<double> obs_scale;
 };
 
 struct StepResult {

@@ -90,6 +90,11 @@ MujocoEnv::MujocoEnv(MujocoTaskSpec task, const EnvOptions& opts) : task_(std::m
   ctrl_cost_on_raw_action_ = opts.ctrl_cost_on_raw_action;
   velocity_scale_ = opts.velocity_scale;
   velocity_begin_ = m_->nq - task_.obs_qpos_skip;
+  if (velocity_scale_ != 1.0) {
+    spec_.obs_scale.assign(static_cast<size_t>(task_.obs_dim), 1.0);
+    for (int i = velocity_begin_; i < velocity_begin_ + m_->nv; ++i)
+      spec_.obs_scale[static_cast<size_t>(i)] = velocity_scale_;
+  }
   obs_d_.assign(task_.obs_dim, 0.0);
   obs_.assign(task_.obs_dim, 0.0f);
   info_values_.assign(task_.info_names.size(), 0.0);
