@@ -17,12 +17,12 @@ finerl_library(finerl_policy_torchscript ALIAS policy_torchscript SOURCES ${D}/p
 finerl_library(finerl_algo_acer ALIAS algo_acer
   SOURCES ${D}/acer/common.cpp ${D}/acer/acer.cpp ${D}/acer/acer_n.cpp ${D}/acer/acerac.cpp
           ${D}/acer/acerac2020.cpp ${D}/acer/susacer.cpp ${D}/acer/acer_registry.cpp ${D}/presets.cpp
-  DEPS finerl_algo_common finerl_policy finerl_nn finerl_replay finerl_explore finerl_env)
+  DEPS finerl_algo_common finerl_policy finerl_nn finerl_replay finerl_explore finerl_env UNITY)
 finerl_library(finerl_algo_baselines ALIAS algo_baselines
   SOURCES ${D}/baselines/baseline_common.cpp ${D}/baselines/dense_twin_q.cpp ${D}/baselines/sac.cpp
           ${D}/baselines/td3.cpp
           ${D}/baselines/ppo.cpp ${D}/baselines/cdau.cpp ${D}/baselines/baseline_registry.cpp
-  DEPS finerl_algo_common finerl_policy finerl_nn finerl_replay finerl_explore finerl_env)
+  DEPS finerl_algo_common finerl_policy finerl_nn finerl_replay finerl_explore finerl_env UNITY)
 # The registry (composition root) also lists the hierarchies of src/hrl/ (finerl_hrl, defined after this folder).
 finerl_library(finerl_algo ALIAS algo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp
   DEPS finerl_agent_reference finerl_algo_acer finerl_algo_baselines finerl_hrl)

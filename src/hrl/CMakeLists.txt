@@ -6,4 +6,4 @@ finerl_library(finerl_hrl_core ALIAS hrl_core SOURCES ${CMAKE_CURRENT_SOURCE_DIR
 finerl_library(finerl_hrl ALIAS hrl
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hierarchy_config.cpp ${CMAKE_CURRENT_SOURCE_DIR}/hierarchy.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/hierarchy_state.cpp
-  DEPS finerl_hrl_core finerl_algo_baselines finerl_env)
+  DEPS finerl_hrl_core finerl_algo_baselines finerl_env UNITY)

@@ -8,4 +8,4 @@ finerl_library(finerl_dense ALIAS dense
 finerl_library(finerl_nn ALIAS nn
   SOURCES ${D}/allocator.cpp ${D}/cpu_kernels.cpp ${D}/distributions.cpp ${D}/flat_params.cpp ${D}/io.cpp
           ${D}/mlp.cpp ${D}/optim.cpp ${D}/state_fields.cpp ${D}/threads.cpp
-  DEPS finerl_core finerl_dense ${TORCH_LIBRARIES})
+  DEPS finerl_core finerl_dense ${TORCH_LIBRARIES} UNITY)

@@ -25,12 +25,12 @@ using namespace finerl::acer;
 
 namespace {
 
-constexpr double kLn2Pi = 1.8378770664093453;  // ln(2 pi)
+constexpr double kLnTwoPi = 1.8378770664093453;  // ln(2 pi)
 
 // ln N(x; m, s^2) of one scalar.
 double ln_n(double x, double m, double s) {
   const double z = (x - m) / s;
-  return -0.5 * z * z - std::log(s) - 0.5 * kLn2Pi;
+  return -0.5 * z * z - std::log(s) - 0.5 * kLnTwoPi;
 }
 // psi_b(x) = b tanh(x / b), TNNLS eq. 19.
 double psi(double x, double b) {
@@ -394,7 +394,7 @@ double dense_log_density(const Eigen::VectorXd& x, const Eigen::VectorXd& mu, co
   const Eigen::VectorXd r = x - mu;
   const double q = r.dot(ldlt.solve(r));
   const double logdet = ldlt.vectorD().array().log().sum();
-  return -0.5 * q - 0.5 * logdet - 0.5 * static_cast<double>(x.size()) * kLn2Pi;
+  return -0.5 * q - 0.5 * logdet - 0.5 * static_cast<double>(x.size()) * kLnTwoPi;
 }
 
 // ln p(xi_0..xi_{L-1}) (xi row-major [L, dim]); with `prev` (dim values) conditional on xi_{-1} = prev: the
@@ -483,9 +483,9 @@ TEST(Ar1DenseCovariance, ReferenceMatchesTheClosedFormOfOneStep) {
   const double alpha = 0.9, s = 0.7, p = 0.5, x = -0.2;
   const double var_c = (1 - alpha * alpha) * s * s;
   EXPECT_NEAR(reference_log_density({x}, 1, alpha, {s}, {p}),
-              -0.5 * std::pow(x - alpha * p, 2) / var_c - 0.5 * std::log(var_c) - 0.5 * kLn2Pi, 1e-13);
+              -0.5 * std::pow(x - alpha * p, 2) / var_c - 0.5 * std::log(var_c) - 0.5 * kLnTwoPi, 1e-13);
   EXPECT_NEAR(reference_log_density({x}, 1, alpha, {s}, {}),
-              -0.5 * x * x / (s * s) - std::log(s) - 0.5 * kLn2Pi, 1e-13);
+              -0.5 * x * x / (s * s) - std::log(s) - 0.5 * kLnTwoPi, 1e-13);
 }
 
 // ---- time-divisor scaling (docs/algorithms.md, "Time divisor d") ------------------------------------------
