@@ -23,3 +23,6 @@ variants:
   - {name: alr3e-5, set: {acerac.actor_lr: 3.0e-5}}
   - {name: std0.3, set: {acerac.std: 0.3}}
   - {name: mem1e5, set: {acerac.memory_size: 100000}}
+  # The replay ratio: twice the replayed windows per env step (batch 512), and half the updates (one every 2 steps).
+  - {name: batch512, set: {acerac.batch_size: 512}}
+  - {name: upd2, set: {acerac.update_every: 2}}
