@@ -26,3 +26,6 @@ variants:
   # The replay ratio: twice the replayed windows per env step (batch 512), and half the updates (one every 2 steps).
   - {name: batch512, set: {acerac.batch_size: 512}}
   - {name: upd2, set: {acerac.update_every: 2}}
+  # The two changes that each helped, together: an observation fix with reward scale 0.1.
+  - {name: vel0.1-rs0.1, set: {env.velocity_scale: 0.1, acerac.reward_scale: 0.1}}
+  - {name: obsnorm-rs0.1, set: {acerac.normalize_obs: true, acerac.reward_scale: 0.1}}
