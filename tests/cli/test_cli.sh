@@ -7,18 +7,9 @@ FINERL="$1"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-# expect <exit code> <substring of stderr> -- command...
-expect() {
-  local code="$1" text="$2"; shift 3
-  local out rc
-  out=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" != "$code" ] || [[ "$out" != *"$text"* ]]; then
-    echo "FAIL: $* -> rc=$rc (want $code), stderr: $out (want '$text')"; fail=1
-  else
-    echo "ok: $* -> $rc: $(echo "$out" | head -n 1)"
-  fi
-  if [ "$code" != 0 ] && [ "$(echo "$out" | grep -c .)" -gt 1 ]; then echo "FAIL: more than one line of error output: $out"; fail=1; fi
-}
+# expect (tests/cli/lib.sh); every error must be one line
+source "$(dirname "$0")/lib.sh"
+EXPECT_ONE_LINE=1
 Q="--set train.progress=none"
 strip() { cut -d, -f1-$(( $(head -n 1 "$1" | tr ',' '\n' | wc -l) - 2 )) "$1"; }
 

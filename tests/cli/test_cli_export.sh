@@ -9,17 +9,8 @@ CXX="$2"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-# expect <exit code> <substring of stderr> -- command...
-expect() {
-  local code="$1" text="$2"; shift 3
-  local out rc
-  out=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" != "$code" ] || [[ "$out" != *"$text"* ]]; then
-    echo "FAIL: $* -> rc=$rc (want $code), stderr: $out (want '$text')"; fail=1
-  else
-    echo "ok: $* -> $rc: $(echo "$out" | head -n 1)"
-  fi
-}
+# expect (tests/cli/lib.sh)
+source "$(dirname "$0")/lib.sh"
 train() {  # train <algo> <dir> [--set ...]
   local algo="$1" dir="$2"; shift 2
   "$FINERL" train --algo "$algo" --env Pendulum --steps 300 --seed 1 --out "$dir" --set train.progress=none \

@@ -7,17 +7,8 @@ FINERL="$1"
 T=$(mktemp -d)
 trap 'chmod -R u+w "$T"; rm -rf "$T"' EXIT
 fail=0
-# expect <exit code> <substring of stderr> -- command...
-expect() {
-  local code="$1" text="$2"; shift 3
-  local out rc
-  out=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" != "$code" ] || [[ "$out" != *"$text"* ]]; then
-    echo "FAIL: $* -> rc=$rc (want $code), stderr: $out (want '$text')"; fail=1
-  else
-    echo "ok: $* -> $rc: $(echo "$out" | head -n 1)"
-  fi
-}
+# expect (tests/cli/lib.sh)
+source "$(dirname "$0")/lib.sh"
 "$FINERL" train --algo random --env Pendulum --steps 400 --seed 3 --out "$T/run" --set train.progress=none \
   --set train.eval_every=200 > /dev/null || { echo "FAIL: reference run"; exit 1; }
 
