@@ -1,19 +1,17 @@
-# The MuJoCo presets of ACER, ACER-n and SusACER (docs/results-acer.md, "MuJoCo presets"): each <algo>/mujoco
-# preset (= its paper preset + env.velocity_scale 0.1, the fix the ACERAC diagnosis found) against the paper
-# preset itself (variant "paper": velocity_scale back to 1), on HalfCheetah and Hopper, d = 1, 2 seeds x 1e5
-# steps, 5 deterministic episodes every 1e4 steps. Paper presets: acer/tnnls, acer-n/iconip2023,
-# susacer/iconip2023 (n = 4).
+# ACER-family learning evidence on MuJoCo: ACERAC (TNNLS), ACER (TNNLS) and SusACER (ICONIP 2023) on
+# HalfCheetah and Hopper at d = 1 and 3, 3 seeds, 1e5 base steps (1e5 * d env steps, the same number of updates at
+# every d), 5 deterministic episodes every 1e4 * d steps. The papers ran 3e6 base steps; this is the budget a
+# 2-core machine affords (docs/results-acer.md). SusACER is only required at d = 1 (its paper has no d > 1 runs);
+# its d = 3 cells exist in the plan but are run last.
 name: acer_family_mujoco
-description: ACER, ACER-n, SusACER with their mujoco presets vs their paper presets, HalfCheetah and Hopper, d = 1, 2 seeds x 1e5 steps
-algos: [acer, acer-n, susacer]
+description: ACERAC, ACER, SusACER on HalfCheetah and Hopper, d = 1 and 3, 3 seeds x 1e5 base steps
+algos: [acerac, acer, susacer]
 envs: [HalfCheetah, Hopper]
-seeds: 2
+time_divisors: [1, 3]
+seeds: 3
 budget:
   steps: 1e5
   eval_every: 10000
   eval_episodes: 5
-preset: {acer: acer/mujoco, acer-n: acer-n/mujoco, susacer: susacer/mujoco}
+preset: {acerac: acerac/tnnls, acer: acer/tnnls, susacer: susacer/iconip2023}
 set: {train.checkpoint_every: 20000}
-variants:
-  - {name: mujoco, set: {}}
-  - {name: paper, set: {env.velocity_scale: 1.0}}
