@@ -29,3 +29,6 @@ variants:
   # The two changes that each helped, together: an observation fix with reward scale 0.1.
   - {name: vel0.1-rs0.1, set: {env.velocity_scale: 0.1, acerac.reward_scale: 0.1}}
   - {name: obsnorm-rs0.1, set: {acerac.normalize_obs: true, acerac.reward_scale: 0.1}}
+  # Reward scale 0.1 shrinks |d| 10x and so makes the bound penalty 10x heavier against the policy gradient:
+  # beta x 10 with the rewards unchanged separates that from the critic's target scale.
+  - {name: beta1, set: {acerac.beta: 1.0}}
