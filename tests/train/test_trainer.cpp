@@ -292,7 +292,7 @@ namespace {
 // Returns a NaN observation at its third step.
 class NanEnv final : public Env {
  public:
-  NanEnv() { spec_ = EnvSpec{"NanEnv", Box::uniform(2, -1, 1), Box::uniform(1, -1, 1), 0.1, 10, 1}; }
+  NanEnv() { spec_ = EnvSpec{"NanEnv", Box::uniform(2, -1, 1), Box::uniform(1, -1, 1), 0.1, 10, 1, {}}; }
   const EnvSpec& spec() const override { return spec_; }
   std::span<const float> reset(uint64_t) override {
     t_ = 0;

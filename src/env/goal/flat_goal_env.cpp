@@ -41,7 +41,7 @@ FlatGoalEnv::FlatGoalEnv(std::unique_ptr<GoalTask> task, GoalView view)
     append(lo, hi, s.goal_bounds);
     append(lo, hi, s.subgoal_bounds);
   }
-  spec_ = EnvSpec{s.id, Box(lo, hi), s.action, s.dt, s.max_episode_steps, 1};
+  spec_ = EnvSpec{s.id, Box(lo, hi), s.action, s.dt, s.max_episode_steps, 1, {}};  // goal tasks scale nothing
   obs_.assign(lo.size(), 0.0f);
 }
 
