@@ -1,5 +1,6 @@
 # Why the ACER family trails SAC on MuJoCo at 1e5 steps (docs/results-acer.md, "Diagnosis"): ACERAC with the
-# TNNLS preset, one change at a time, on HalfCheetah and Hopper at d = 1, 2 seeds x 1e5 steps, 5 deterministic
+# TNNLS preset, one change at a time (and, last, two pairs of the changes that helped), on HalfCheetah and
+# Hopper at d = 1, 2 seeds x 1e5 steps, 5 deterministic
 # episodes every 1e4 steps. Variant "base" is the TNNLS preset unchanged (it also logs the diagnostics the
 # agents record: rho, |d|, tanh saturation, out-of-box shares).
 name: acer_mujoco_diagnosis

@@ -19,3 +19,5 @@ variants:
   - {name: mujoco, set: {}}
   - {name: tnnls, set: {env.velocity_scale: 1.0}}
   - {name: obsnorm, set: {env.velocity_scale: 1.0, acerac.normalize_obs: true}}
+  # The diagnosis's best pair: the preset's velocity scale with reward scale 0.1.
+  - {name: mujoco-rs0.1, set: {acerac.reward_scale: 0.1}}
