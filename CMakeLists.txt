@@ -19,10 +19,10 @@ option(FINERL_PYTHON "Build the Python module finerl (pybind11)" ON)
 # tests/fuzz and the torch-free libraries it links, with -fsanitize=fuzzer,address,undefined. Needs clang.
 option(FINERL_FUZZ "Build only the libFuzzer targets (tests/fuzz) and their torch-free libraries" OFF)
 # Unity build of the LibTorch targets (docs/testing.md, "Build time"): a target marked UNITY in
-# finerl_library / finerl_test compiles its sources in batches of up to 8 per translation unit. Parsing
-# LibTorch's headers is most of a torch file's compile time (about 30 s of it), so the seven ACER-family
-# sources take 41 s of CPU as one unit against 229 s as seven.
-option(FINERL_UNITY_BUILD "Compile the LibTorch targets' sources in batches (CMake UNITY_BUILD)" ON)
+# finerl_library / finerl_test compiles all its sources as one translation unit. Parsing LibTorch's headers
+# is most of a torch file's compile time (20-30 s of CPU), so the seven ACER-family agent sources take 41 s of
+# CPU as one unit against 229 s as seven.
+option(FINERL_UNITY_BUILD "Compile each LibTorch target's sources as one unit (CMake UNITY_BUILD)" ON)
 
 # Sanitizers for every target (docs/testing.md, "Sanitizer build"): e.g. -DFINERL_SANITIZE=address,undefined.
 # UBSan findings abort the test (no recovery), so a report fails the run like an assertion.

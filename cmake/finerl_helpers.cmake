@@ -1,5 +1,5 @@
 # finerl_library(NAME <target> SOURCES ... DEPS ... [UNITY]): a static library of one layer, exported as
-# finerl::<alias>. UNITY: a LibTorch target, compiled as a unity build when FINERL_UNITY_BUILD is on.
+# finerl::<alias>. UNITY: a LibTorch target, compiled as one unit (unity build) when FINERL_UNITY_BUILD is on.
 set(FINERL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
     -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
 function(finerl_warnings target)
@@ -11,7 +11,8 @@ endfunction()
 
 function(finerl_unity target)
   if(FINERL_UNITY_BUILD)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    # Batch size 0: all of the target's sources in one unit (one parse of the torch headers per target).
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
 endfunction()
 

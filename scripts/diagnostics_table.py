@@ -10,6 +10,7 @@ Columns: the final evaluation return (at the run's last row), then each diagnost
 that has not finished is marked with its last step. Standard library only.
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -36,15 +37,17 @@ def row(run_dir):
     with open(os.path.join(run_dir, "metrics.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     evals = [r for r in rows if not math.isnan(number(r.get("eval_return_mean")))]
-    if not evals:
-        return None
-    last = evals[-1]
-    # The first row with update statistics is the one at learning_starts (a single update): skip it.
-    with_stats = [r for r in evals if not math.isnan(number(r.get("rho_mean")))]
-    stats = with_stats[1:] if len(with_stats) > 1 else with_stats
     name = os.path.basename(os.path.normpath(run_dir))
+    if not evals:
+        return f"| {name} (no evaluation yet) |" + " |" * (len(COLUMNS) + 2)
+    last = evals[-1]
+    # Rows whose statistics come from more than one update (the row at learning_starts holds a single one).
+    stats = [r for r in evals if number(r.get("updates")) > 1 and not math.isnan(number(r.get("rho_mean")))]
     status_path = os.path.join(run_dir, "status.json")
-    finished = os.path.exists(status_path) and '"finished"' in open(status_path).read()
+    finished = False
+    if os.path.exists(status_path):
+        with open(status_path) as f:
+            finished = json.load(f).get("state") == "finished"
     cells = [name if finished else f"{name} (not finished: step {int(number(last['env_step']))})",
              f"{number(last['eval_return_mean']):.0f}"]
     for key, _, with_last in COLUMNS:

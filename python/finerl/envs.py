@@ -78,8 +78,8 @@ class Env(_EnvBase):
     @property
     def obs_scale(self) -> np.ndarray | None:
         """The factor each observation entry was multiplied by (float64, shape (obs_dim,)), or None when the
-        env does not scale its observation. Set by ``velocity_scale``: the raw observation is ``obs /
-        obs_scale``, which is what a policy exported by ``finerl export`` takes (docs/deploy.md)."""
+        env does not scale its observation. Set by ``velocity_scale``: the unscaled observation is ``obs /
+        obs_scale`` (to float32 rounding), which is what a policy exported by ``finerl export`` takes (docs/deploy.md)."""
         scale = self._env.obs_scale
         return scale if scale.size else None
 

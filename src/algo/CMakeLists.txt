@@ -38,3 +38,5 @@ add_custom_command(OUTPUT ${FINERL_PRESETS_CPP}
   DEPENDS ${FINERL_PRESET_FILES} ${PROJECT_SOURCE_DIR}/presets/embed.cmake
   COMMENT "Embedding presets/*.yaml")
 target_sources(finerl_algo_acer PRIVATE ${FINERL_PRESETS_CPP})
+# Its own unit in a unity build: it defines the same detail::EmbeddedPreset struct as presets.cpp.
+set_source_files_properties(${FINERL_PRESETS_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

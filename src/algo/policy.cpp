@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "finerl/core/config.hpp"
 #include "finerl/core/error.hpp"
 
 namespace finerl {
@@ -80,7 +81,7 @@ void validate_policy(const PolicyDescription& p) {
                "obs_dim = " + std::to_string(p.obs_dim) + " (or none)");
     for (size_t i = 0; i < p.obs_scale.size(); ++i)
       if (!std::isfinite(p.obs_scale[i]) || !(p.obs_scale[i] > 0.0))
-        throw UsageError("policy obs_scale[" + std::to_string(i) + "] = " + std::to_string(p.obs_scale[i]) +
+        throw UsageError("policy obs_scale[" + std::to_string(i) + "] = " + format_double(p.obs_scale[i]) +
                          " must be finite and > 0");
   }
   if (p.normalizer) {
@@ -142,7 +143,9 @@ void validate_policy(const PolicyDescription& p) {
 
 void policy_forward(const PolicyDescription& p, const float* obs, float* action) {
   std::vector<float> x(obs, obs + p.obs_dim), y;
-  if (!p.obs_scale.empty())  // the env's own scaling (MujocoEnv: double, then float)
+  // The env's own scaling. MujocoEnv scales its double observation before rounding to float; here the input
+  // is already a float, so the result equals the env's to float rounding (1 ulp), not bit for bit.
+  if (!p.obs_scale.empty())
     for (size_t i = 0; i < x.size(); ++i)
       x[i] = static_cast<float>(static_cast<double>(obs[i]) * p.obs_scale[i]);
   if (p.normalizer) {

@@ -310,7 +310,7 @@ std::string policy_json(const PolicyDescription& p, const std::string& source) {
   using nlohmann::json;
   json j;
   j["format"] = "finerl-policy";
-  j["version"] = 1;
+  j["version"] = 2;  // 2: obs_scale (a version-1 reader would feed a scaled run's policy the wrong inputs)
   j["source"] = source;
   j["algo"] = p.algo;
   j["env"] = p.env;

@@ -34,7 +34,7 @@ Config base_config(const std::string& algo) {
   return c;
 }
 
-std::unique_ptr<Agent> make(const std::string& algo, const EnvSpec& spec, const Config& c) {
+std::unique_ptr<Agent> make_seed1(const std::string& algo, const EnvSpec& spec, const Config& c) {
   return make_agent(algo, AgentContext{spec, c, 1});
 }
 
@@ -53,7 +53,7 @@ TEST(TimeDivisorScaling, SacConfigAndScheduleScaleGammaBufferStartAndUpdateInter
     EXPECT_EQ(cfg.update_every, 2 * d) << "d " << d;
     EXPECT_EQ(cfg.gradient_steps, 3) << "d " << d;  // per update call: not scaled
     EXPECT_EQ(cfg.batch_size, 16) << "d " << d;
-    const auto s = make("sac", spec, c)->schedule();
+    const auto s = make_seed1("sac", spec, c)->schedule();
     EXPECT_EQ(s.learning_starts, 700 * d) << "d " << d;
     EXPECT_EQ(s.update_every, 2 * d) << "d " << d;
     EXPECT_EQ(s.updates_per_call, 3) << "d " << d;
@@ -76,7 +76,7 @@ TEST(TimeDivisorScaling, Td3ConfigAndScheduleScaleGammaBufferStartAndUpdateInter
     EXPECT_EQ(cfg.learning_starts, 700 * d) << "d " << d;
     EXPECT_EQ(cfg.update_every, 2 * d) << "d " << d;
     EXPECT_EQ(cfg.gradient_steps, 1) << "d " << d;
-    const auto s = make("td3", spec, c)->schedule();
+    const auto s = make_seed1("td3", spec, c)->schedule();
     EXPECT_EQ(s.learning_starts, 700 * d) << "d " << d;
     EXPECT_EQ(s.update_every, 2 * d) << "d " << d;
     EXPECT_EQ(s.updates_per_call, 1) << "d " << d;
@@ -103,7 +103,7 @@ TEST(TimeDivisorScaling, PpoConfigAndScheduleScaleGammaAndHorizonNotGaeLambda) {
     EXPECT_NEAR(cfg.gae_lambda, 0.9, 1e-15) << "d " << d;  // TNNLS Table IV: the same lambda for every d
     EXPECT_EQ(cfg.minibatch, 16) << "d " << d;
     // One PPO iteration per horizon: learning start = update interval = horizon x d.
-    const auto s = make("ppo", spec, c)->schedule();
+    const auto s = make_seed1("ppo", spec, c)->schedule();
     EXPECT_EQ(s.learning_starts, 64 * d) << "d " << d;
     EXPECT_EQ(s.update_every, 64 * d) << "d " << d;
     EXPECT_EQ(s.updates_per_call, 1) << "d " << d;
@@ -127,7 +127,7 @@ TEST(TimeDivisorScaling, CdauConfigScalesGammaDtBufferAndStartButNotTheUpdateInt
     EXPECT_EQ(cfg.learning_starts, 700 * d) << "d " << d;
     // docs/baselines.md: cdau.update_every is NOT x d (the step sizes scale with dt instead, Tallec et al.).
     EXPECT_EQ(cfg.update_every, 2) << "d " << d;
-    const auto s = make("cdau", spec, c)->schedule();
+    const auto s = make_seed1("cdau", spec, c)->schedule();
     EXPECT_EQ(s.learning_starts, 700 * d) << "d " << d;
     EXPECT_EQ(s.update_every, 2) << "d " << d;
     // An explicit cdau.dt is a base (d = 1) period: dt / d.
@@ -164,7 +164,7 @@ TEST(TimeDivisorScaling, TrainerDefaultEvaluationIntervalTimesDAndTheAgentsSched
     for (int d : kDivisors) {
       const EnvSpec spec = spec_at(d);
       const Config c = small_agent_config(algo);
-      const auto agent = make(algo, spec, c);
+      const auto agent = make_seed1(algo, spec, c);
       ASSERT_TRUE(agent) << algo;
       const UpdateSchedule s = agent->schedule();
       // Pendulum (200 d steps per episode): every 2000 d env steps.

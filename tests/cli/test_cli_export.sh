@@ -32,7 +32,7 @@ done
 if python3 - "$T/p.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
-assert j["format"] == "finerl-policy" and j["version"] == 1, j["format"]
+assert j["format"] == "finerl-policy" and j["version"] == 2, j["format"]
 assert (j["algo"], j["env"], j["obs_dim"], j["act_dim"]) == ("acerac", "Pendulum", 3, 1)
 assert [(l["in"], l["out"], l["activation"]) for l in j["layers"]] == [(3, 32, "tanh"), (32, 16, "tanh"), (16, 1, "none")]
 assert len(j["layers"][0]["weight"]) == 32 and len(j["layers"][0]["weight"][0]) == 3
@@ -119,9 +119,13 @@ expect 2 "has env.rescale_actions = false and the action box Box(1, [-2, 2]): th
 if out=$("$FINERL" export --run "$T/velscale" --format json --out "$T/vs.json" 2>&1) &&
    [[ "$out" == *"the env's observation scaling"* ]] &&
    "$FINERL" export --run "$T/velscale" --format torchscript --out "$T/vs.pt" > /dev/null &&
+   "$FINERL" export --run "$T/velscale" --format header --out "$T/vs.hpp" > /dev/null &&
+   grep -q "constexpr double kObsScale\[11\]" "$T/vs.hpp" &&
+   printf '#include "%s"\nint main() { float o[11] = {}, a[3]; finerl_policy::forward(o, a); return 0; }\n' "$T/vs.hpp" > "$T/vs.cpp" &&
+   "$CXX" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror "$T/vs.cpp" -o "$T/vs" && "$T/vs" &&
    python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))["obs_scale"]; assert s == [1.0] * 5 + [0.1] * 6, s' "$T/vs.json"; then
   echo "ok: a run trained with env.velocity_scale exports its observation scaling"
-else echo "FAIL: export of a velocity_scale run: $out"; fail=1; fi
+else echo "FAIL: export of a velocity_scale run (json, torchscript or header; json said: $out)"; fail=1; fi
 cp -r "$T/acerac" "$T/nockpt" && rm -f "$T/nockpt/checkpoints/"*.ckpt
 expect 1 "run '$T/nockpt' has no checkpoint ($T/nockpt/checkpoints/latest.ckpt)" -- \
   "$FINERL" export --run "$T/nockpt" --format json --out "$T/e.json"

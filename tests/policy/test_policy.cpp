@@ -101,7 +101,7 @@ TEST(PolicyHeader, ForwardEqualsTheReferenceWithNormaliserTanhAndRescaling) {
 
 // The env's observation scaling (env.velocity_scale) comes first: the policy of raw observation s equals the
 // unscaled policy of s * obs_scale, and the header computes the same, normaliser included.
-TEST(PolicyHeader, ObservationScaleIsAppliedBeforeTheNormaliser) {
+TEST(PolicyHeader, ObservationScaleIsAppliedFirst) {
   auto p = random_policy(4, {8}, 2, PolicyActivation::Tanh, 11);
   p.normalizer = PolicyNormalizer{{0.5, -1.0, 0.0, 2.0}, {1.0, 4.0, 0.25, 9.0}, 3.0, 1e-8};
   auto scaled = p;
@@ -117,6 +117,15 @@ TEST(PolicyHeader, ObservationScaleIsAppliedBeforeTheNormaliser) {
   test::write_text(dir / "p.hpp", policy_header(scaled, {}));
   ASSERT_TRUE(test::compile_driver(dir / "p.hpp", "finerl_policy", dir / "driver"));
   expect_near_all(test::run_driver(dir / "driver", obs, dir), want, 1e-5);
+  // And without a normaliser: the scaled input goes straight into the first layer.
+  auto plain = scaled;
+  plain.normalizer.reset();
+  p.normalizer.reset();
+  const auto want_plain = reference(p, pre);
+  EXPECT_EQ(reference(plain, obs), want_plain);
+  test::write_text(dir / "q.hpp", policy_header(plain, {}));
+  ASSERT_TRUE(test::compile_driver(dir / "q.hpp", "finerl_policy", dir / "driver_q"));
+  expect_near_all(test::run_driver(dir / "driver_q", obs, dir), want_plain, 1e-5);
 }
 
 TEST(PolicyHeader, ForwardEqualsTheReferenceWithLayerNormReluAndClip) {
@@ -238,7 +247,9 @@ TEST(PolicyDescription, ValidationNamesTheField) {
   q.obs_scale = {1.0, 0.1};
   EXPECT_EQ(message(q), "policy obs_scale has 2 entries, expected obs_dim = 3 (or none)");
   q.obs_scale = {1.0, 0.0, 1.0};
-  EXPECT_EQ(message(q), "policy obs_scale[1] = 0.000000 must be finite and > 0");
+  EXPECT_EQ(message(q), "policy obs_scale[1] = 0 must be finite and > 0");
+  q.obs_scale = {1.0, -1e-9, 1.0};
+  EXPECT_EQ(message(q), "policy obs_scale[1] = -1e-09 must be finite and > 0");
   q = p;
   q.rescale = true;
   q.low = {-1.0f};
@@ -261,7 +272,7 @@ TEST(PolicyJson, HoldsEveryNumberExactly) {
   p.control_period = 0.008 / 3;
   const auto j = nlohmann::json::parse(policy_json(p, "run r (best checkpoint)"));
   EXPECT_EQ(j["format"], "finerl-policy");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
   EXPECT_EQ(j["algo"], "test");
   EXPECT_EQ(j["env"], "Hopper");
   EXPECT_EQ(j["time_divisor"], 3);

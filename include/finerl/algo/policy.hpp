@@ -5,7 +5,8 @@
 //
 // What it computes, in order:
 //   0. s = obs * obs_scale                                      (only when the env scaled its observation,
-//      env.velocity_scale: the exported policy takes the raw observation; computed in double)
+//      env.velocity_scale: the exported policy takes the env's observation without that scaling; computed
+//      in double from the float input, so equal to the env's own scaling to float rounding)
 //   1. x = clip((s - mean) / sqrt(var + eps), -clip, clip)      (only with an observation normaliser)
 //   2. for each layer: x = act(norm(W x + b)), W [out, in] row-major (torch's layout), norm an optional
 //      LayerNorm over the layer's outputs, act tanh / ReLU on hidden layers, none on the head

@@ -28,7 +28,7 @@ struct HeaderOptions {
 // ("--ar1-alpha = 1 is out of range: must be in [0, 1)"), and validate_policy's errors.
 std::string policy_header(const PolicyDescription& p, const HeaderOptions& opts);
 
-// The description as one JSON object ("format": "finerl-policy", "version": 1; weights as [out][in] lists,
+// The description as one JSON object ("format": "finerl-policy", "version": 2; weights as [out][in] lists,
 // every number exactly the float or double it is in the description). Validates first.
 std::string policy_json(const PolicyDescription& p, const std::string& source = "");
 
