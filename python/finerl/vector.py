@@ -34,6 +34,8 @@ class VecEnv:
         self.observation_space = batched(probe.observation_space, num_envs)
         self.action_space = batched(probe.action_space, num_envs)
         self.spec = probe.spec
+        # Each copy's observation scaling (None or float64 (obs_dim,)), as Env.obs_scale: every copy has the same.
+        self.obs_scale = probe.obs_scale
         self.metadata = dict(probe.metadata, autoreset_mode=autoreset_mode)
         self.autoreset_mode = autoreset_mode
         self._seeds = None  # numpy Generator of reset seeds once seeded

@@ -115,6 +115,10 @@ def test_mujoco_options_reach_every_copy(options):
     vec = finerl.make_vec_env(name, 2, threads=2, **options)
     single = [finerl.make_env(name, **options) for _ in range(2)]
     assert vec.spec.kwargs.items() >= options.items()  # vec.spec.make() builds the same single env
+    if "velocity_scale" in options:
+        np.testing.assert_array_equal(vec.obs_scale, single[0].obs_scale)
+    else:
+        assert vec.obs_scale is None
     obs, _ = vec.reset(seed=7)
     for i, e in enumerate(single):
         np.testing.assert_array_equal(obs[i], e.reset(seed=7 + i)[0])
