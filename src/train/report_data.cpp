@@ -280,102 +280,147 @@ std::string GroupResult::task() const {
   return env + "-d" + std::to_string(time_divisor);
 }
 
+namespace {
+
+using BucketKey = std::tuple<std::string, int, std::string>;  // (env, d, algo)
+
+std::string config_value(const RunData* r, const std::string& k) {
+  const auto it = r->config.find(k);
+  if (it == r->config.end()) return "-";
+  return it->second.empty() ? std::string("\"\"") : it->second;
+}
+
+// The non-bookkeeping keys whose values differ between the runs of one bucket.
+std::set<std::string> differing_keys(const std::vector<const RunData*>& members) {
+  std::set<std::string> all_keys, differing;
+  for (const auto* r : members)
+    for (const auto& [k, v] : r->config) all_keys.insert(k);
+  for (const auto& k : all_keys) {
+    if (bookkeeping_key(k)) continue;
+    const auto first = members.front()->config.find(k);
+    for (const auto* r : members) {
+      const auto it = r->config.find(k);
+      const bool same = (it == r->config.end()) == (first == members.front()->config.end()) &&
+                        (it == r->config.end() || it->second == first->second);
+      if (!same) differing.insert(k);
+    }
+  }
+  return differing;
+}
+
+// The variant label of every run of one algorithm at one d, over all its tasks' buckets at once, so that the
+// same configuration gets the same label on every task (a table row is a label) even where a task has only
+// some of the variants (a grid still running).
+std::map<const RunData*, std::string> variant_labels(
+    const std::vector<const std::vector<const RunData*>*>& buckets, const std::string& algo) {
+  std::set<std::string> differing;  // keys that differ inside some task's bucket
+  for (const auto* b : buckets)
+    for (const auto& k : differing_keys(*b)) differing.insert(k);
+  auto tuple_of = [&](const RunData* r, const std::vector<std::string>& ks) {
+    std::vector<std::string> t;
+    for (const auto& k : ks) t.push_back(config_value(r, k));
+    return t;
+  };
+  // The groups the keys ks tell apart, summed over the buckets (groups never span tasks).
+  auto distinct = [&](const std::vector<std::string>& ks) {
+    size_t n = 0;
+    for (const auto* b : buckets) {
+      std::set<std::vector<std::string>> s;
+      for (const auto* r : *b) s.insert(tuple_of(r, ks));
+      n += s.size();
+    }
+    return n;
+  };
+  // A group is one combination of values of the differing keys; its label names only as many of them as
+  // are needed to tell the groups apart (a preset or a sweep moves many keys together: one of them suffices).
+  const std::vector<std::string> all_differing(differing.begin(), differing.end());
+  const size_t n_groups = distinct(all_differing);
+  std::vector<size_t> n_values, order(all_differing.size());
+  for (const auto& k : all_differing) n_values.push_back(distinct({k}));
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const bool pa = all_differing[a] == "run.preset", pb = all_differing[b] == "run.preset";
+    if (pa != pb) return pa;           // a preset names many keys at once
+    return n_values[a] > n_values[b];  // then the keys that split the most
+  });
+  std::vector<std::string> named;
+  for (size_t i : order) {
+    if (distinct(named) == n_groups) break;
+    std::vector<std::string> with = named;
+    with.push_back(all_differing[i]);
+    if (distinct(with) > distinct(named)) named = with;
+  }
+  std::sort(named.begin(), named.end());
+  // One-at-a-time variants (a plan of "base" plus one change each): a key whose value most groups share
+  // (a strict majority of the groups of all tasks) is named only in the groups that differ from it, so each
+  // group is labelled by its own change and the base group by the algorithm alone. Keys without a majority
+  // value (a sweep's axes) are named in every group. The labels stay distinct within a task: two of its groups
+  // differ in some named key, and there at least one of them shows its value.
+  std::vector<std::vector<std::string>> group_tuples;  // one per (task, group)
+  for (const auto* b : buckets) {
+    std::set<std::vector<std::string>> s;
+    for (const auto* r : *b) s.insert(tuple_of(r, named));
+    group_tuples.insert(group_tuples.end(), s.begin(), s.end());
+  }
+  std::map<std::string, std::string> majority;  // key -> value held by more than half of the groups
+  for (size_t i = 0; i < named.size(); ++i) {
+    std::map<std::string, size_t> count;
+    for (const auto& t : group_tuples) ++count[t[i]];
+    for (const auto& [v, c] : count)
+      if (2 * c > group_tuples.size()) majority[named[i]] = v;
+  }
+  const std::string algo_prefix = algo + ".";
+  auto short_name = [&](const std::string& k) {
+    if (k.rfind(algo_prefix, 0) == 0) return k.substr(algo_prefix.size());
+    if (k.rfind("run.", 0) == 0) return k.substr(4);
+    return k;
+  };
+  std::map<const RunData*, std::string> labels;
+  for (const auto* b : buckets)
+    for (const auto* r : *b) {
+      std::string v;
+      for (const auto& k : named) {
+        const auto m = majority.find(k);
+        if (m != majority.end() && m->second == config_value(r, k)) continue;
+        v += (v.empty() ? "" : ", ") + short_name(k) + "=" + config_value(r, k);
+      }
+      labels[r] = v;
+    }
+  return labels;
+}
+
+}  // namespace
+
 std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
-  // Buckets by (env, d, algo); inside, the differing non-bookkeeping keys form the groups.
-  std::map<std::tuple<std::string, int, std::string>, std::vector<const RunData*>> buckets;
+  // Buckets by (env, d, algo); inside, the differing non-bookkeeping keys form the groups, labelled per
+  // (d, algo) across the tasks.
+  std::map<BucketKey, std::vector<const RunData*>> buckets;
   for (const auto& r : runs) buckets[{r.env, r.time_divisor, r.algo}].push_back(&r);
+  std::map<std::pair<int, std::string>, std::vector<const std::vector<const RunData*>*>> by_algo;
+  for (const auto& [key, members] : buckets)
+    by_algo[{std::get<1>(key), std::get<2>(key)}].push_back(&members);
+  std::map<const RunData*, std::string> labels;
+  for (const auto& [k, bs] : by_algo) labels.merge(variant_labels(bs, k.second));
   std::vector<GroupResult> out;
   for (const auto& [key, members] : buckets) {
-    std::set<std::string> all_keys, differing;
-    for (const auto* r : members)
-      for (const auto& [k, v] : r->config) all_keys.insert(k);
-    for (const auto& k : all_keys) {
-      if (bookkeeping_key(k)) continue;
-      const auto first = members.front()->config.find(k);
-      for (const auto* r : members) {
-        const auto it = r->config.find(k);
-        const bool same = (it == r->config.end()) == (first == members.front()->config.end()) &&
-                          (it == r->config.end() || it->second == first->second);
-        if (!same) differing.insert(k);
-      }
-    }
-    // A group is one combination of values of the differing keys; its label names only as many of them as
-    // are needed to tell the groups apart (a preset or a sweep moves many keys together: one of them suffices).
-    auto value_of = [](const RunData* r, const std::string& k) {
-      const auto it = r->config.find(k);
-      if (it == r->config.end()) return std::string("-");
-      return it->second.empty() ? std::string("\"\"") : it->second;
-    };
-    auto tuple_of = [&](const RunData* r, const std::vector<std::string>& ks) {
-      std::vector<std::string> t;
-      for (const auto& k : ks) t.push_back(value_of(r, k));
-      return t;
-    };
-    auto distinct = [&](const std::vector<std::string>& ks) {
-      std::set<std::vector<std::string>> s;
-      for (const auto* r : members) s.insert(tuple_of(r, ks));
-      return s.size();
-    };
-    const std::vector<std::string> all_differing(differing.begin(), differing.end());
-    const size_t n_groups = distinct(all_differing);
-    std::vector<std::string> candidates = all_differing;
-    std::vector<size_t> n_values;
-    for (const auto& k : candidates) n_values.push_back(distinct({k}));
-    std::vector<size_t> order(candidates.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-      const bool pa = candidates[a] == "run.preset", pb = candidates[b] == "run.preset";
-      if (pa != pb) return pa;           // a preset names many keys at once
-      return n_values[a] > n_values[b];  // then the keys that split the most
-    });
-    std::vector<std::string> named;
-    for (size_t i : order) {
-      if (distinct(named) == n_groups) break;
-      std::vector<std::string> with = named;
-      with.push_back(candidates[i]);
-      if (distinct(with) > distinct(named)) named = with;
-    }
-    std::sort(named.begin(), named.end());
+    const std::set<std::string> differing = differing_keys(members);
     const std::string algo_prefix = std::get<2>(key) + ".";
     auto short_name = [&](const std::string& k) {
       if (k.rfind(algo_prefix, 0) == 0) return k.substr(algo_prefix.size());
       if (k.rfind("run.", 0) == 0) return k.substr(4);
       return k;
     };
-    auto describe = [&](const RunData* r, const std::vector<std::string>& ks) {
+    auto describe = [&](const RunData* r) {
       std::string v;
-      for (const auto& k : ks) v += (v.empty() ? "" : ", ") + short_name(k) + "=" + value_of(r, k);
-      return v;
-    };
-    // One-at-a-time variants (a plan of "base" plus one change each): a key whose value most groups share
-    // (a strict majority) is named only in the groups that differ from it, so each group is labelled by its own
-    // change and the base group by the algorithm alone. Keys without a majority value (a sweep's axes) are
-    // named in every group. The labels stay distinct: two groups differ in some named key, and there at least
-    // one of them shows its value.
-    std::set<std::vector<std::string>> group_tuples;
-    for (const auto* r : members) group_tuples.insert(tuple_of(r, named));
-    std::map<std::string, std::string> majority;  // key -> value held by more than half of the groups
-    for (size_t i = 0; i < named.size(); ++i) {
-      std::map<std::string, size_t> count;
-      for (const auto& t : group_tuples) ++count[t[i]];
-      for (const auto& [v, c] : count)
-        if (2 * c > group_tuples.size()) majority[named[i]] = v;
-    }
-    auto label_of = [&](const RunData* r) {
-      std::string v;
-      for (const auto& k : named) {
-        const auto m = majority.find(k);
-        if (m != majority.end() && m->second == value_of(r, k)) continue;
-        v += (v.empty() ? "" : ", ") + short_name(k) + "=" + value_of(r, k);
-      }
+      for (const auto& k : differing) v += (v.empty() ? "" : ", ") + short_name(k) + "=" + config_value(r, k);
       return v;
     };
     std::map<std::string, std::vector<const RunData*>> by_variant;
     std::map<std::string, std::string> diff_of;
     for (const auto* r : members) {
-      const std::string v = label_of(r);
+      const std::string& v = labels.at(r);
       by_variant[v].push_back(r);
-      diff_of[v] = describe(r, all_differing);
+      diff_of[v] = describe(r);
     }
     for (const auto& [variant, rs] : by_variant) {
       GroupResult g;

@@ -299,6 +299,31 @@ TEST(Report, OneAtATimeVariantsAreLabelledByTheirChange) {
   if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
 }
 
+// A task with only some of the variants (a grid still running) labels them as the tasks that have all: the
+// labels are chosen over every task of the algorithm, so a table row is one configuration.
+TEST(Report, VariantLabelsAreTheSameOnEveryTask) {
+  const fs::path root = temp_dir("labels_across_tasks");
+  const std::vector<Row> rows{{0, 0}, {100, 10}, {200, 20}};
+  const std::string base = "acerac:\n  std: 0.4\n  normalize_obs: false\n";
+  const std::string std03 = "acerac:\n  std: 0.3\n  normalize_obs: false\n";
+  const std::string norm = "acerac:\n  std: 0.4\n  normalize_obs: true\n";
+  make_run(root / "hc_base", "acerac", "HalfCheetah", 1, 0, rows, base);
+  make_run(root / "hc_std", "acerac", "HalfCheetah", 1, 0, rows, std03);
+  make_run(root / "hc_norm", "acerac", "HalfCheetah", 1, 0, rows, norm);
+  make_run(root / "w_base", "acerac", "Walker2d", 1, 0, rows, base);  // Walker2d: two of the three only
+  make_run(root / "w_std", "acerac", "Walker2d", 1, 0, rows, std03);
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 5u);
+  for (const char* task : {"HalfCheetah-d1", "Walker2d-d1"}) {
+    EXPECT_EQ(find(groups, "acerac", task).run_dirs.size(), 1u) << task;
+    EXPECT_EQ(find(groups, "acerac (std=0.3)", task).run_dirs.size(), 1u) << task;
+  }
+  EXPECT_EQ(find(groups, "acerac (normalize_obs=true)", "HalfCheetah-d1").run_dirs.size(), 1u);
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
 // The figures' legend sits below the axes (covering no curve) and inside the saved image, also with many long
 // labels. plot.py --layout reports where matplotlib put everything.
 TEST(Report, LegendsStayOutOfTheAxesAndInsideTheFigure) {
