@@ -290,6 +290,14 @@ std::string config_value(const RunData* r, const std::string& k) {
   return it->second.empty() ? std::string("\"\"") : it->second;
 }
 
+// A key as labels show it: without the algorithm's prefix ("std" for "acerac.std") or "run." ("preset").
+std::string short_key(const std::string& algo, const std::string& k) {
+  const std::string prefix = algo + ".";
+  if (k.rfind(prefix, 0) == 0) return k.substr(prefix.size());
+  if (k.rfind("run.", 0) == 0) return k.substr(4);
+  return k;
+}
+
 // The non-bookkeeping keys whose values differ between the runs of one bucket.
 std::set<std::string> differing_keys(const std::vector<const RunData*>& members) {
   std::set<std::string> all_keys, differing;
@@ -369,12 +377,6 @@ std::map<const RunData*, std::string> variant_labels(
     for (const auto& [v, c] : count)
       if (2 * c > group_tuples.size()) majority[named[i]] = v;
   }
-  const std::string algo_prefix = algo + ".";
-  auto short_name = [&](const std::string& k) {
-    if (k.rfind(algo_prefix, 0) == 0) return k.substr(algo_prefix.size());
-    if (k.rfind("run.", 0) == 0) return k.substr(4);
-    return k;
-  };
   std::map<const RunData*, std::string> labels;
   for (const auto* b : buckets)
     for (const auto* r : *b) {
@@ -382,7 +384,7 @@ std::map<const RunData*, std::string> variant_labels(
       for (const auto& k : named) {
         const auto m = majority.find(k);
         if (m != majority.end() && m->second == config_value(r, k)) continue;
-        v += (v.empty() ? "" : ", ") + short_name(k) + "=" + config_value(r, k);
+        v += (v.empty() ? "" : ", ") + short_key(algo, k) + "=" + config_value(r, k);
       }
       labels[r] = v;
     }
@@ -404,15 +406,10 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
   std::vector<GroupResult> out;
   for (const auto& [key, members] : buckets) {
     const std::set<std::string> differing = differing_keys(members);
-    const std::string algo_prefix = std::get<2>(key) + ".";
-    auto short_name = [&](const std::string& k) {
-      if (k.rfind(algo_prefix, 0) == 0) return k.substr(algo_prefix.size());
-      if (k.rfind("run.", 0) == 0) return k.substr(4);
-      return k;
-    };
     auto describe = [&](const RunData* r) {
       std::string v;
-      for (const auto& k : differing) v += (v.empty() ? "" : ", ") + short_name(k) + "=" + config_value(r, k);
+      for (const auto& k : differing)
+        v += (v.empty() ? "" : ", ") + short_key(std::get<2>(key), k) + "=" + config_value(r, k);
       return v;
     };
     std::map<std::string, std::vector<const RunData*>> by_variant;
