@@ -93,15 +93,19 @@ void BM_Update(benchmark::State& state, const std::string& algo) {
   state.counters["n"] = n;
 }
 
-// FLOPs of one ACERAC update's GEMMs (multiply-add = 2; B windows of n steps, obs 17, act 6, hidden h-h):
-// actor forward with grad over the B (n + 1) window states + backward (weight and input gradients: 2x forward,
-// the first layer's input gradient included as an approximation), actor forward without grad on the B previous
-// states, critic W(u, s) forward on 2B rows ([s_j, u_{j-1}] and [s_{j+L}, u_{j+L-1}]), the actor loss's
-// backward through the critic's inputs (1x forward) and the critic loss's backward (2x forward).
+// FLOPs of one ACERAC update's GEMMs (multiply-add = 2; B windows of n steps, obs 17, act 6, hidden h-h), as
+// acerac_gradients runs them on the engine: the actor forward on the B previous states (no backward) and on the
+// B (n + 1) window states, whose backward takes the weight gradients of every layer and the input gradients of
+// every layer but the first; the critic W(u, s) forward on B rows twice ([s_j, u_{j-1}], [s_{j+L}, u_{j+L-1}]),
+// the first pass's backward with weight gradients (input gradients but the first layer's), the second's with
+// input gradients only, down to u.
 double acerac_update_flops(int64_t b, int64_t n, int64_t obs, int64_t act, int64_t h) {
+  const double rows = static_cast<double>(b * (n + 1));
   const double fa = 2.0 * (obs * h + h * h + h * act);        // actor forward, per row
+  const double da = 2.0 * (h * h + h * act);                  // actor input gradients past the first layer
   const double fw = 2.0 * ((obs + act) * h + h * h + h * 1);  // critic forward, per row
-  return 3 * fa * b * (n + 1) + fa * b + 4 * fw * 2 * b;
+  const double dw = 2.0 * (h * h + h * 1);
+  return fa * (2 * rows + b) + da * rows + fw * 4 * b + dw * b;
 }
 
 // ACERAC's update at window n = range(0) with range(1)-range(1) networks (batch 256, the data of BM_Update).

@@ -386,6 +386,32 @@ void print_gemms(const OpCounts& c, double per_unit_ms, double peak_gflops, bool
               per_unit_ms / (1e3 * flops / (peak_gflops * 1e9)));
 }
 
+// ACERAC's update runs its networks on the engine (acerac_gradients), outside ATen, so its GEMMs are not
+// recorded: these are the engine's sgemm calls of one update, by the shapes nn::DenseMlp uses (forward
+// Y = X W^T; backward dW += dZ^T X, dX = dZ W, no input gradient of the first layer unless asked for).
+void add_acerac_engine_gemms(OpCounts& c, int64_t B, int64_t n, int64_t obs, int64_t act, int64_t h) {
+  struct Layer {
+    int64_t in, out;
+  };
+  const std::vector<Layer> actor = {{obs, h}, {h, h}, {h, act}}, critic = {{obs + act, h}, {h, h}, {h, 1}};
+  const auto forward = [&](const std::vector<Layer>& net, int64_t rows) {
+    for (const auto& l : net) ++c.gemms[Gemm{rows, l.in, l.out, false, true, 1}];
+  };
+  const auto backward = [&](const std::vector<Layer>& net, int64_t rows, bool weights, bool first_dx) {
+    for (size_t i = 0; i < net.size(); ++i) {
+      if (weights) ++c.gemms[Gemm{net[i].out, rows, net[i].in, true, false, 1}];
+      if (i > 0 || first_dx) ++c.gemms[Gemm{rows, net[i].out, net[i].in, false, false, 1}];
+    }
+  };
+  forward(actor, B);  // A(s_{j-1})
+  forward(actor, B * (n + 1));
+  forward(critic, B);  // W_prev
+  forward(critic, B);  // W_last
+  backward(critic, B, true, false);
+  backward(critic, B, false, true);
+  backward(actor, B * (n + 1), true, false);
+}
+
 // With FINERL_PERF_CTL (and FINERL_PERF_ACK) naming perf record's --control fifos, the loop tells perf when to
 // sample, so the set-up (filling the replay, warm-up) stays out of the profile:
 //   mkfifo ctl ack; FINERL_PERF_CTL=ctl FINERL_PERF_ACK=ack perf record -D -1 --control fifo:ctl,ack -g ...
@@ -464,7 +490,8 @@ int main(int argc, char** argv) {
   std::printf("time: %.4f ms wall (%.4f-%.4f), %.4f ms CPU per %s (median of 5 x %d)\n", wall[2], wall[0],
               wall[4], cpu[2], o.act ? "acting step" : "update", per_batch);
 
-  const OpCounts c = count_ops(unit);
+  OpCounts c = count_ops(unit);
+  if (o.algo == "acerac" && !o.act) add_acerac_engine_gemms(c, 256, o.n, 17, 6, o.hidden);
   print_counts(c, cpu[2], o.act ? "acting step" : "update");
   size_t adam_tensors = 0;
   const OpCounts adam_counts = adam_step_ops(adam_tensors);

@@ -989,3 +989,125 @@ TEST(CoreOptions, LargeObservationsSaturateTheActorAndNormalisingRemovesIt) {
     EXPECT_EQ(stat(again, "actor_sat_l1"), 0.0);
   }
 }
+
+// ---- ACERAC's update on the flat-buffer engine against LibTorch autograd on acerac_losses
+
+namespace {
+struct GradientCase {
+  int n;
+  double alpha;
+  bool compat_length, compat_shift;
+};
+
+// Random trajectories of 5-dim observations and 3-dim actions: behaviour = the current actor's mean plus a
+// small offset (a slightly older policy), action = behaviour + N(0, 0.4^2) noise, so the ratios are of order 1;
+// terminals and truncations every ~8 steps make the windows mix full, cut, terminal and episode-start ones.
+void push_random_steps(AcerCore& core, int steps, uint64_t seed) {
+  Rng rng(seed);
+  const auto od = static_cast<size_t>(core.obs_dim), ad = static_cast<size_t>(core.act_dim);
+  std::vector<float> obs(od), next(od), action(ad), mean(ad);
+  auto draw = [&rng](std::vector<float>& v, double scale) {
+    for (auto& x : v) x = static_cast<float>(scale * rng.normal());
+  };
+  draw(obs, 2.0);
+  for (int t = 0; t < steps; ++t) {
+    core.actor_mean(obs, mean);
+    for (size_t i = 0; i < ad; ++i) {
+      core.behaviour[i] = mean[i] + static_cast<float>(0.05 * rng.normal());
+      action[i] = core.behaviour[i] + static_cast<float>(0.4 * rng.normal());
+    }
+    draw(next, 2.0);
+    const bool terminated = rng.bernoulli(0.06), truncated = !terminated && rng.bernoulli(0.06);
+    core.push(Transition{obs, action, rng.normal(), terminated, terminated || truncated, next});
+    if (terminated || truncated)
+      draw(obs, 2.0);
+    else
+      obs = next;
+  }
+}
+}  // namespace
+
+TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
+  const EnvSpec spec = box_spec(5, 3);
+  for (const GradientCase gc : {GradientCase{2, 0.5, false, false}, GradientCase{1, 0.5, false, false},
+                                GradientCase{4, 0.8, false, false}, GradientCase{3, 0.3, true, true},
+                                GradientCase{6, 0.0, true, false}}) {
+    SCOPED_TRACE("n = " + std::to_string(gc.n) + ", alpha = " + std::to_string(gc.alpha) +
+                 (gc.compat_length ? ", compat_length_scaling" : "") +
+                 (gc.compat_shift ? ", compat_reward_discount_shift" : ""));
+    CommonConfig cc;
+    cc.batch_size = 64;
+    cc.actor_hidden = {16, 8};
+    cc.critic_hidden = {12, 6};
+    cc.memory_size = 1000;
+    cc.beta = 0.3;
+    AcerCore core(AgentContext{spec, Config{}, 7}, "acerac", cc, 3, 3);
+    {
+      // Larger actor weights put some means outside [-1, 1], so the bound penalty's gradient is exercised.
+      torch::NoGradGuard g;
+      for (float& x : core.actor_params.values()) x *= 3.0f;
+    }
+    push_random_steps(core, 400, 11);
+    const AceracParams p{gc.alpha, 0.95, 1.5, cc.beta, gc.compat_length, gc.compat_shift};
+    const auto& w = core.sample_window_batch(gc.n);
+    int cut = 0, starts = 0, terminal = 0;
+    for (int b = 0; b < w.batch; ++b) {
+      cut += w.length[static_cast<size_t>(b)] < gc.n;
+      starts += w.has_prev[static_cast<size_t>(b)] == 0.0f;
+      terminal += w.terminal[static_cast<size_t>(b)] > 0.0f;
+    }
+    if (gc.n > 1) {
+      EXPECT_GT(cut, 0);
+    }
+    EXPECT_GT(starts, 0);
+    EXPECT_GT(terminal, 0);
+
+    // The engine.
+    AceracScratch scratch;
+    std::vector<float> ga(core.actor_params.size(), 1.0f), gcr(core.critic_params.size(), 1.0f);
+    const std::vector<float> sd(3, static_cast<float>(cc.std));
+    const auto got = acerac_gradients(
+        w, {core.actor_net, core.actor_params.data(), core.critic_net, core.critic_params.data()}, sd, p,
+        scratch, ga, gcr);
+    int outside = 0;
+    for (int b = 0; b < w.batch; ++b)
+      for (int i = 0; i < 3; ++i)
+        outside += std::abs(scratch.actor.output.back()[static_cast<size_t>(b * (gc.n + 1) * 3 + i)]) > 1.0f;
+    EXPECT_GT(outside, 0);
+
+    // LibTorch autograd on the reference losses, over the same memory.
+    const auto l = acerac_losses(window_tensors(w, 5, 3, 3), *core.actor, *core.critic, core.std_t, p);
+    const auto ref_a = torch::cat([&] {
+      std::vector<torch::Tensor> v;
+      for (const auto& t : torch::autograd::grad({l.actor}, core.actor->parameters(), {}, true))
+        v.push_back(t.reshape(-1));
+      return v;
+    }());
+    const auto ref_c = torch::cat([&] {
+      std::vector<torch::Tensor> v;
+      for (const auto& t : torch::autograd::grad({l.critic}, core.critic->parameters()))
+        v.push_back(t.reshape(-1));
+      return v;
+    }());
+    auto compare = [](const torch::Tensor& ref, const std::vector<float>& mine, const char* what) {
+      ASSERT_EQ(ref.numel(), static_cast<int64_t>(mine.size())) << what;
+      const double scale = ref.abs().max().item<double>();
+      EXPECT_GT(scale, 1e-6) << what;
+      double worst = 0.0;
+      for (size_t i = 0; i < mine.size(); ++i)
+        worst = std::max(worst, std::abs(ref[static_cast<int64_t>(i)].item<double>() - mine[i]));
+      EXPECT_LT(worst / scale, 2e-5) << what << ": worst |difference| " << worst << " of max |gradient| "
+                                     << scale;
+    };
+    compare(ref_a, ga, "actor gradient");
+    compare(ref_c, gcr, "critic gradient");
+    const double tol = 1e-4;
+    EXPECT_NEAR(got.actor_loss, l.actor.item<double>(), tol * (1 + std::abs(got.actor_loss)));
+    EXPECT_NEAR(got.critic_loss, l.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
+    EXPECT_NEAR(got.rho_mean, l.rho.mean().item<double>(), tol);
+    EXPECT_NEAR(got.rho_max, l.rho.max().item<double>(), tol);
+    EXPECT_GT(got.rho_mean, 0.2);  // the ratios are of order 1, so every term of the gradients is exercised
+    EXPECT_NEAR(got.d_mean, l.d.mean().item<double>(), tol * (1 + std::abs(got.d_mean)));
+    EXPECT_NEAR(got.d_abs, l.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
+  }
+}

@@ -25,9 +25,38 @@ struct AceracParams {
   bool compat_length_scaling = false, compat_reward_discount_shift = false;
 };
 
-// TNNLS Alg. 1 losses of one window batch (behaviour = stored actor means, prev_* = step j-1).
+// TNNLS Alg. 1 losses of one window batch (behaviour = stored actor means, prev_* = step j-1), in LibTorch:
+// the reference that acerac_gradients is tested against (differentiate them with autograd).
 Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                      const torch::Tensor& std, const AceracParams& p);
+
+// The two networks on the flat-buffer engine: shapes and parameter memory (nn/dense_mlp.hpp).
+struct DenseNets {
+  const nn::DenseMlp& actor;
+  const float* actor_params;
+  const nn::DenseMlp& critic;  // input [s, u]
+  const float* critic_params;
+};
+
+// Buffers of acerac_gradients, sized on first use at a batch shape and reused without allocating.
+struct AceracScratch {
+  nn::DenseTape actor, actor_prev, critic_prev, critic_last;
+  std::vector<float> x_prev;                    // [B, act]  X_{j-1} (zero at an episode start)
+  std::vector<float> in_prev, in_last;          // [B, obs + act]  [s_j, u_{j-1}] and [s_{j+L}, u_{j+L-1}]
+  std::vector<float> e_over_sd;                 // [B, n, act]  mask_k (xi_k - alpha xi_{k-1}) / sd_k^2
+  std::vector<float> d_actor;                   // [B, n + 1, act]  dLoss/dA(s_{j+k})
+  std::vector<float> d_w_prev, d_w_last;        // [B]  dLoss/dW
+  std::vector<float> d_in_last;                 // [B, obs + act]  dLoss/d[s_{j+L}, u_{j+L-1}]
+  std::vector<double> rho, dr, boot, logp_now;  // [B]
+};
+
+// The gradients of acerac_losses' actor loss (theta only) and critic loss (nu only), differentiated by hand
+// and computed on the engine: the same function of the same window batch, without LibTorch (one BLAS call
+// per layer and direction; docs/benchmarks.md, "Small networks"). Overwrites actor_grad and critic_grad (the
+// layouts of the networks' flat parameters); returns the losses' values and the ratio and d statistics.
+LossStats acerac_gradients(const WindowBatch& w, const DenseNets& nets, std::span<const float> std,
+                           const AceracParams& p, AceracScratch& s, std::span<float> actor_grad,
+                           std::span<float> critic_grad);
 
 class AceracAgent final : public Agent {
  public:
@@ -51,6 +80,8 @@ class AceracAgent final : public Agent {
   AceracParams params_;
   Ar1Process noise_;
   std::vector<float> xi_;
+  std::vector<float> std_;  // the exploration std per action dim
+  AceracScratch scratch_;
 };
 
 }  // namespace finerl::acer

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,13 @@ torch::Tensor n_step_advantages(const torch::Tensor& reward, const torch::Tensor
                                 const torch::Tensor& length, const torch::Tensor& terminal, double gamma);
 // sum_{k<L} gamma^k r_k per row (reward zero beyond L): [B, n] -> [B].
 torch::Tensor discounted_sum(const torch::Tensor& reward, double gamma);
+
+// The update statistics every ACER-family agent reports (finish_stats), as plain numbers.
+struct LossStats {
+  double actor_loss = 0, critic_loss = 0;
+  double rho_mean = 0, rho_max = 0;  // over the ratios the update used
+  double d_mean = 0, d_abs = 0;      // mean of d and of |d|
+};
 
 // What each agent's loss function returns.
 struct Losses {
@@ -140,6 +148,8 @@ struct AcerCore {
   // `batch_size` windows of up to n steps (cut at episode ends and the write pointer) as tensors viewing
   // window; `flagged_starts`: starts only at flagged steps (SusACER's decision steps).
   WindowTensors sample_windows(int n, bool flagged_starts = false);
+  // The same windows as plain arrays (`window`, transformed), for the updates written on the engine.
+  const WindowBatch& sample_window_batch(int n, bool flagged_starts = false);
   // Applies the observation normaliser and the reward scale to `window` in place (sample_windows does; an
   // agent that samples the replay itself calls it after sampling).
   void transform_window();
@@ -152,11 +162,18 @@ struct AcerCore {
   // the critic loss for nu only (a critic path inside the actor loss, e.g. ACERAC's grad_theta W term, leaves
   // nu alone). Backward accumulates into one flat gradient buffer per network; Adam is one pass over it.
   void step(const torch::Tensor& actor_loss, const torch::Tensor& critic_loss);
+  // One optimiser step for each network from the gradients already in the flat buffers (an update written on
+  // the engine fills them by hand).
+  void step_flat();
+  // Flat views of the gradient buffers, for the updates written on the engine.
+  std::span<float> actor_grad_span();
+  std::span<float> critic_grad_span();
   // Records the common stats (actor_loss, critic_loss, rho_mean, rho_max, d_mean, d_abs; the diagnostics
   // actor_sat, actor_sat_l1, critic_sat_l1, mean_oob, action_oob: docs/algorithms.md, "Diagnostics") and
   // counts the update. critic_sat_l1 is measured on the window's first rows: [s_j] for a V(s) critic,
   // [s_j, a_j] for W(u, s) (a_j standing in for u_{j-1}, which only the loss computes).
   void finish_stats(UpdateStats& s, const Losses& l);
+  void finish_stats(UpdateStats& s, const LossStats& l);
   // The diagnostics part of finish_stats; resets the acting counts.
   void add_diagnostics(UpdateStats& s);
 
@@ -180,7 +197,7 @@ struct AcerCore {
   nn::FlatParams actor_params, critic_params;
   torch::Tensor actor_grad, critic_grad;
   nn::DenseAdam actor_opt, critic_opt;
-  nn::DenseMlp actor_net;
+  nn::DenseMlp actor_net, critic_net;  // the engine's view of the two networks (same memory)
   nn::DenseTape act_tape;
   std::unique_ptr<ReplayBuffer> replay;
   WindowBatch window;

@@ -135,7 +135,7 @@ AcerCore::AcerCore(const AgentContext& ctx, std::string name_, const CommonConfi
   critic = nn::Mlp(nn::MlpSpec{obs_dim + critic_extra_inputs, cfg.critic_hidden, 1, act, init}, gen);
   auto ints = [](const std::vector<int64_t>& v) { return std::vector<int>(v.begin(), v.end()); };
   actor_net = nn::DenseMlp({obs_dim, ints(cfg.actor_hidden), act_dim, act});
-  const nn::DenseMlp critic_net({obs_dim + critic_extra_inputs, ints(cfg.critic_hidden), 1, act});
+  critic_net = nn::DenseMlp({obs_dim + critic_extra_inputs, ints(cfg.critic_hidden), 1, act});
   actor_params = nn::FlatParams(*actor, actor_net.tensor_sizes());
   critic_params = nn::FlatParams(*critic, critic_net.tensor_sizes());
   actor_grad = nn::attach_flat_grads(*actor);
@@ -237,13 +237,17 @@ void AcerCore::note_acting(std::span<const float> action) {
 }
 
 WindowTensors AcerCore::sample_windows(int n, bool flagged_starts) {
+  return window_tensors(sample_window_batch(n, flagged_starts), obs_dim, act_dim, behaviour_dim);
+}
+
+const WindowBatch& AcerCore::sample_window_batch(int n, bool flagged_starts) {
   WindowRequest req;
   req.batch = static_cast<int>(cfg.batch_size);
   req.max_len = n;
   req.flagged_starts = flagged_starts;
   replay->sample_windows(req, replay_rng, window);
   transform_window();
-  return window_tensors(window, obs_dim, act_dim, behaviour_dim);
+  return window;
 }
 
 void AcerCore::transform_window() {
@@ -282,18 +286,38 @@ void AcerCore::step(const torch::Tensor& actor_loss, const torch::Tensor& critic
   if (actor->parameters().front().grad().data_ptr() != actor_grad.data_ptr() ||
       critic->parameters().front().grad().data_ptr() != critic_grad.data_ptr())
     throw std::logic_error("AcerCore::step: a gradient left its flat buffer");
-  actor_opt.step(actor_params.values(), {actor_grad.data_ptr<float>(), actor_params.size()});
-  critic_opt.step(critic_params.values(), {critic_grad.data_ptr<float>(), critic_params.size()});
+  step_flat();
+}
+
+void AcerCore::step_flat() {
+  actor_opt.step(actor_params.values(), actor_grad_span());
+  critic_opt.step(critic_params.values(), critic_grad_span());
+}
+
+std::span<float> AcerCore::actor_grad_span() {
+  return {actor_grad.data_ptr<float>(), actor_params.size()};
+}
+std::span<float> AcerCore::critic_grad_span() {
+  return {critic_grad.data_ptr<float>(), critic_params.size()};
 }
 
 void AcerCore::finish_stats(UpdateStats& s, const Losses& l) {
+  finish_stats(s, LossStats{.actor_loss = l.actor.item<double>(),
+                            .critic_loss = l.critic.item<double>(),
+                            .rho_mean = l.rho.mean().item<double>(),
+                            .rho_max = l.rho.max().item<double>(),
+                            .d_mean = l.d.mean().item<double>(),
+                            .d_abs = l.d.abs().mean().item<double>()});
+}
+
+void AcerCore::finish_stats(UpdateStats& s, const LossStats& l) {
   ++updates;
-  s.add("actor_loss", l.actor.item<double>());
-  s.add("critic_loss", l.critic.item<double>());
-  s.add("rho_mean", l.rho.mean().item<double>());
-  s.add("rho_max", l.rho.max().item<double>());
-  s.add("d_mean", l.d.mean().item<double>());
-  s.add("d_abs", l.d.abs().mean().item<double>());
+  s.add("actor_loss", l.actor_loss);
+  s.add("critic_loss", l.critic_loss);
+  s.add("rho_mean", l.rho_mean);
+  s.add("rho_max", l.rho_max);
+  s.add("d_mean", l.d_mean);
+  s.add("d_abs", l.d_abs);
   add_diagnostics(s);
 }
 
