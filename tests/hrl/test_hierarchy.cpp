@@ -10,6 +10,7 @@
 
 #include "finerl/algo/registry.hpp"
 #include "finerl/algo/sac_agent.hpp"
+#include "finerl/core/archive.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/env/registry.hpp"
 #include "finerl/hrl/hierarchy.hpp"
@@ -199,6 +200,59 @@ TEST(Hierarchy, AsrdEvaluatesTheEndedActionWithTheOldThresholdThenPushes) {
   h.observe(Transition{obs, action, st.reward, st.terminated, st.truncated, next});
   EXPECT_EQ(h.threshold(0).pushes(), 1);  // the HL action ended at its first step: achieved under eps0
   for (double e : h.threshold(0).per_key()) EXPECT_LT(e, 1e3);  // now |d_1| per key, not eps0 (~1e8)
+}
+
+// The level-0 hindsight transitions of an ended HL action are labelled (reward, done) with the SRD in force
+// while it ran, before its error is pushed. Two agents with the same seed and no learning differ only in the
+// FIFO length N: with N = 1 the push after the first HL action replaces the tiny eps0 by that action's |error|,
+// with N = 10^4 eps0 stays. After the first HL action (H = 100 steps, never reached under eps0) both must have
+// stored exactly the same level-0 data; after the next one they must not (the new eps labels it), which shows
+// that the setting sees the threshold. Labelling after the push makes the first comparison fail. HAC only: a
+// HiTS hindsight goal counts only at its expiry, which for j > i lies after s'_i (t_j - t_i - u > 0), so the only
+// goal it can reach is its own f(s'_i), at distance 0, under any threshold.
+TEST(Hierarchy, AsrdLabelsTheEndedActionsHindsightGoalsWithTheThresholdBeforeThePush) {
+  const auto base = with(kSmall, {"hac.budget=10", "srd.mode=asrd", "srd.q=0.5", "srd.multiplier=1e-9",
+                                  "hac.level0.updates_per_step=0", "hac.level1.updates_per_step=0"});
+  auto fresh = make("hac", "PendulumHAC", with(base, {"srd.window=1"}));
+  auto kept = make("hac", "PendulumHAC", with(base, {"srd.window=10000"}));
+  const auto level0 = [](auto& s) {  // level 0's replay (its optimisers' blobs are not byte-stable)
+    Archive a;
+    s.hier().learner(0).save(a);
+    std::string bytes;
+    for (const auto& k : a.keys())
+      if (k.starts_with("agent/replay/")) bytes += k + "=" + a.get_bytes(k) + ";";
+    return bytes;
+  };
+  // Steps both agents in lockstep (the same env seed and actions: nothing learns) until each has pushed
+  // `pushes` errors.
+  std::vector<float> obs_f(fresh.env->spec().observation.dim()), obs_k(obs_f.size()),
+      act_f(fresh.env->spec().action.dim()), act_k(act_f.size());
+  auto first_f = fresh.env->reset(4), first_k = kept.env->reset(4);
+  std::copy(first_f.begin(), first_f.end(), obs_f.begin());
+  std::copy(first_k.begin(), first_k.end(), obs_k.begin());
+  fresh.agent->on_episode_start();
+  kept.agent->on_episode_start();
+  const auto step_until = [&](auto& s, std::vector<float>& obs, std::vector<float>& act, int64_t pushes) {
+    while (s.hier().threshold(0).pushes() < pushes) {
+      s.agent->act(obs, true, act);
+      const StepResult st = s.env->step(act);
+      std::vector<float> next(st.obs.begin(), st.obs.end());
+      s.agent->observe(Transition{obs, act, st.reward, st.terminated, st.truncated, next});
+      ASSERT_FALSE(st.terminated || st.truncated || s.agent->ended_episode());
+      obs = next;
+    }
+  };
+  step_until(fresh, obs_f, act_f, 1);
+  step_until(kept, obs_k, act_k, 1);
+  ASSERT_GT(fresh.hier().learner(0).replay_size(), 100);  // H = 100 steps and their hindsight goals
+  EXPECT_NE(std::vector<double>(fresh.hier().threshold(0).per_key().begin(),
+                                fresh.hier().threshold(0).per_key().end()),
+            std::vector<double>(kept.hier().threshold(0).per_key().begin(),
+                                kept.hier().threshold(0).per_key().end()));
+  EXPECT_TRUE(level0(fresh) == level0(kept)) << "the first action's level-0 data differ";
+  step_until(fresh, obs_f, act_f, 2);
+  step_until(kept, obs_k, act_k, 2);
+  EXPECT_FALSE(level0(fresh) == level0(kept)) << "the second action's level-0 data are the same";
 }
 
 TEST(Hierarchy, ThreeLevelHacRuns) {
