@@ -1106,7 +1106,19 @@ TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
     EXPECT_NEAR(got.critic_loss, l.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
     EXPECT_NEAR(got.rho_mean, l.rho.mean().item<double>(), tol);
     EXPECT_NEAR(got.rho_max, l.rho.max().item<double>(), tol);
-    EXPECT_GT(got.rho_mean, 0.2);  // the ratios are of order 1, so every term of the gradients is exercised
+    EXPECT_GT(got.rho_mean, 0.2);
+    {
+      torch::NoGradGuard no_grad;  // the penalty's value: Alg. 1 line 9's L(s_j), or the compat window mean
+      const auto A = core.actor->forward(window_tensors(w, 5, 3, 3).obs);
+      const auto wt = window_tensors(w, 5, 3, 3);
+      const auto penalty = gc.compat_length
+                               ? ((bound_penalty(A.narrow(1, 0, gc.n), p.beta) * wt.mask).sum(1) /
+                                  wt.length.to(torch::kFloat32))
+                                     .mean()
+                               : bound_penalty(A.select(1, 0), p.beta).mean();
+      EXPECT_NEAR(got.bound_penalty, penalty.item<double>(), tol * (1 + got.bound_penalty));
+      EXPECT_GT(got.bound_penalty, 0.0);
+    }  // the ratios are of order 1, so every term of the gradients is exercised
     EXPECT_NEAR(got.d_mean, l.d.mean().item<double>(), tol * (1 + std::abs(got.d_mean)));
     EXPECT_NEAR(got.d_abs, l.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
   }

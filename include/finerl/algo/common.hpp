@@ -66,6 +66,8 @@ struct LossStats {
   double actor_loss = 0, critic_loss = 0;
   double rho_mean = 0, rho_max = 0;  // over the ratios the update used
   double d_mean = 0, d_abs = 0;      // mean of d and of |d|
+  // The actor loss's bound-penalty term (its mean over the batch), for agents that report it; < 0: not reported.
+  double bound_penalty = -1.0;
 };
 
 // What each agent's loss function returns.

@@ -196,6 +196,7 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
   const float* W_last = net.critic.forward(net.critic_params, s.in_last.data(), B, s.critic_last);
 
   // d (line 7), the losses' values and the gradients with respect to W.
+  double penalty_sum = 0.0;
   for (int b = 0; b < B; ++b) {
     const auto bz = static_cast<size_t>(b);
     const int L = w.length[bz];
@@ -219,6 +220,7 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
         penalty += (p.compat_length_scaling ? m[k] / L : 1.0) * p.beta * over * over;
       }
     out.actor_loss += -(s.logp_now[bz] * s.dr[bz] + s.boot[bz] * W_last[bz] * rho[bz]) + penalty;
+    penalty_sum += penalty;
     out.critic_loss += -W_prev[bz] * s.dr[bz];
     s.d_w_prev[bz] = static_cast<float>(-g * s.dr[bz]);
     s.d_w_last[bz] = static_cast<float>(-g * s.boot[bz] * rho[bz]);
@@ -228,6 +230,7 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
   out.rho_mean *= g;
   out.d_mean *= g;
   out.d_abs *= g;
+  out.bound_penalty = penalty_sum * g;
 
   // Critic (line 10): nu gets the critic loss's gradient only.
   std::fill(critic_grad.begin(), critic_grad.end(), 0.0f);

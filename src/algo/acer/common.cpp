@@ -318,6 +318,7 @@ void AcerCore::finish_stats(UpdateStats& s, const LossStats& l) {
   s.add("rho_max", l.rho_max);
   s.add("d_mean", l.d_mean);
   s.add("d_abs", l.d_abs);
+  if (l.bound_penalty >= 0.0) s.add("bound_penalty", l.bound_penalty);
   add_diagnostics(s);
 }
 
