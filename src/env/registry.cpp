@@ -54,6 +54,15 @@ void check_mujoco_options(const EnvFactoryEntry& entry, const EnvOptions& opts) 
   throw UsageError(std::string(key) + " applies to the MuJoCo tasks (" + known + "), not to " + entry.name);
 }
 
+// env.reset_keeps_control = false changes the two tasks whose reset steps the physics with a control.
+void check_reset_option(const EnvFactoryEntry& entry, const EnvOptions& opts) {
+  if (opts.reset_keeps_control || entry.name == "PendulumHAC" || entry.name == "UR5Reacher") return;
+  throw UsageError(
+      "env.reset_keeps_control applies to PendulumHAC and UR5Reacher (their reset takes one physics "
+      "step with a control), not to " +
+      entry.name);
+}
+
 }  // namespace
 
 const std::vector<EnvFactoryEntry>& env_registry() {
@@ -105,6 +114,7 @@ EnvOptions env_options_from_config(const Config& config) {
                     : GoalView::Flat;
   o.ctrl_cost_on_raw_action = config.get_bool("env.ctrl_cost_on_raw_action", o.ctrl_cost_on_raw_action);
   o.velocity_scale = config.get_double("env.velocity_scale", o.velocity_scale, Range::positive());
+  o.reset_keeps_control = config.get_bool("env.reset_keeps_control", o.reset_keeps_control);
   return o;
 }
 
@@ -122,6 +132,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const EnvOptions& opts) {
   validate_env_options(opts);
   check_goal_view(entry, opts);
   check_mujoco_options(entry, opts);
+  check_reset_option(entry, opts);
   return wrap_env(entry.make(opts), opts);
 }
 

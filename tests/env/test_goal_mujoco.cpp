@@ -124,6 +124,21 @@ TEST(PendulumHAC, ResetDrawsGoalThenStateAndTakesOneSubstepWithTheLeftoverContro
   b.reset(5);
   EXPECT_NEAR(a.velocity() - b.velocity(), 0.002 * 4.0 / 0.2512, 1e-12);
   EXPECT_NEAR(a.angle() - b.angle(), 0.002 * 0.002 * 4.0 / 0.2512, 1e-15);
+  // reset_keeps_control = false: the substep has zero control, whatever came before.
+  PendulumHAC z1(-1, false), z2(-1, false);
+  z1.step(std::vector<float>{2.0f});
+  z1.reset(5);
+  z2.reset(5);
+  EXPECT_EQ(z1.control(), 0.0);
+  EXPECT_EQ(z1.angle(), z2.angle());
+  EXPECT_EQ(z1.velocity(), z2.velocity());
+  Rng zr(5);
+  zr.uniform(-1.0, 1.0);  // goal angle, goal velocity
+  zr.uniform(-1.0, 1.0);
+  double zq = zr.uniform(kPi / 4.0, 7.0 * kPi / 4.0), zqd = zr.uniform(-0.05, 0.05);
+  PendulumHAC::substep(zq, zqd, 0.0);
+  EXPECT_EQ(z1.angle(), zq);
+  EXPECT_EQ(z1.velocity(), zqd);
   // Statistics of the draws: every initial angle in [pi/4, 7 pi/4] (+ one substep), goals in their boxes.
   PendulumHAC c;
   double lo = 10, hi = -10;
@@ -397,6 +412,15 @@ TEST(UR5Reacher, ResetDrawsAReachableGoalThenTheStartPoseAndStepsOnceWithTheLeft
   UR5Reacher fresh;
   fresh.reset(8);
   EXPECT_GT(u.data()->qvel[0], fresh.data()->qvel[0]);
+  // reset_keeps_control = false: zero control in that step, so the same seed gives the same state.
+  UR5Reacher z(-1, false);
+  z.step(std::vector<float>{3.0f, 0.0f, 0.0f});
+  z.reset(8);
+  EXPECT_EQ(z.data()->ctrl[0], 0.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(z.data()->qpos[i], fresh.data()->qpos[i]);
+    EXPECT_EQ(z.data()->qvel[i], fresh.data()->qvel[i]);
+  }
 }
 
 TEST(UR5Reacher, AGravityCompensatedJointSpaceControllerReachesSampledGoals) {

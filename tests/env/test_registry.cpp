@@ -86,6 +86,35 @@ TEST(Registry, InvalidOptionsNameTheKeyAndRange) {
   }
 }
 
+TEST(Registry, ResetKeepsControlIsAnOptionOfThePendulumHacAndUr5ReacherOnly) {
+  Config c;
+  c.set_assignment("env.reset_keeps_control=false");
+  const EnvOptions o = env_options_from_config(c);
+  EXPECT_FALSE(o.reset_keeps_control);
+  EXPECT_NO_THROW(make_env("PendulumHAC", o));
+  EXPECT_NO_THROW(make_env("UR5Reacher", o));
+  try {
+    make_env("Hopper", o);
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "env.reset_keeps_control applies to PendulumHAC and UR5Reacher (their reset takes one physics "
+        "step with a control), not to Hopper");
+  }
+  // Through the registry, false makes the first state a function of the seed alone.
+  for (const char* name : {"PendulumHAC", "UR5Reacher"}) {
+    auto a = make_env(name, o), b = make_env(name, o);
+    std::vector<float> push(a->spec().action.dim(), 1.0f);
+    a->reset(1);
+    a->step(push);  // a strong control left over in a, none in b
+    const auto first_a = a->reset(9);
+    const std::vector<float> oa(first_a.begin(), first_a.end());
+    const auto first_b = b->reset(9);
+    EXPECT_EQ(oa, std::vector<float>(first_b.begin(), first_b.end())) << name;
+  }
+}
+
 TEST(Registry, WrappedSpecAndTimeDivisor) {
   auto env = make_env("Pendulum", {.time_divisor = 10});
   const EnvSpec& s = env->spec();

@@ -91,6 +91,10 @@ struct EnvOptions {
   // MuJoCo tasks only (env.velocity_scale): the observation's velocity entries (qvel) multiplied by this,
   // e.g. 0.1, the factor PyBullet's locomotion tasks apply to joint speeds (docs/envs.md).
   double velocity_scale = 1.0;
+  // PendulumHAC and UR5Reacher only (env.reset_keeps_control): reset takes its one physics step with the control
+  // the previous episode left, as the reference code does (true, the default), or with zero control (false), so
+  // that the seed alone fixes the first state, as Gymnasium's reset contract asks (docs/envs-goal.md).
+  bool reset_keeps_control = true;
 };
 
 // Creates a registered env ("Pendulum", "HalfCheetah", "Hopper-v4" ...). Unknown names throw UsageError

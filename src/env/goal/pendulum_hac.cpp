@@ -31,7 +31,8 @@ double PendulumHAC::bound(double x) {
   return b;
 }
 
-PendulumHAC::PendulumHAC(int max_episode_steps) {
+PendulumHAC::PendulumHAC(int max_episode_steps, bool reset_keeps_control)
+    : reset_keeps_control_(reset_keeps_control) {
   spec_.id = "PendulumHAC";
   spec_.action = Box::uniform(1, static_cast<float>(-kMaxTorque), static_cast<float>(kMaxTorque));
   spec_.dt = kTimestep * kSubsteps;
@@ -79,7 +80,8 @@ void PendulumHAC::reset(uint64_t seed) {
   goal_velocity_ = rng.uniform(-0.6, 0.6);
   q_ = rng.uniform(kPi / 4.0, 7.0 * kPi / 4.0);
   qd_ = rng.uniform(-0.05, 0.05);
-  substep(q_, qd_, ctrl_);  // sim.step() with the previous episode's control
+  if (!reset_keeps_control_) ctrl_ = 0.0;
+  substep(q_, qd_, ctrl_);  // sim.step() with the previous episode's control (the reference) or none
   k_ = 0;
   write_obs();
 }

@@ -32,7 +32,9 @@ const std::vector<GoalTaskEntry>& goal_task_registry() {
       {"PendulumHAC",
        {"PendulumHAC-v1"},
        "goal task: swing a pole up to a goal; obs 5, act 1, dt 0.02 s, 1000 steps (ASRD PendulumHAC-v1)",
-       [](const EnvOptions& o) { return std::make_unique<PendulumHAC>(o.max_episode_steps); }},
+       [](const EnvOptions& o) {
+         return std::make_unique<PendulumHAC>(o.max_episode_steps, o.reset_keeps_control);
+       }},
       {"Platforms",
        {"Platforms-v1"},
        "goal task: ride two lifts; obs 15, act 1, dt 0.01666666666666667 s, 500 steps (ASRD Platforms-v1)",
@@ -46,7 +48,9 @@ const std::vector<GoalTaskEntry>& goal_task_registry() {
       {"UR5Reacher",
        {"UR5Reacher-v1"},
        "goal task: a UR5 arm to a goal pose; obs 9, act 3, dt 0.03 s, 600 steps (ASRD UR5Reacher-v1)",
-       [](const EnvOptions& o) { return std::make_unique<UR5Reacher>(o.max_episode_steps); }},
+       [](const EnvOptions& o) {
+         return std::make_unique<UR5Reacher>(o.max_episode_steps, o.reset_keeps_control);
+       }},
   };
   return r;
 }

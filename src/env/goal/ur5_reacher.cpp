@@ -35,7 +35,8 @@ double UR5Reacher::bound(double x) {
   return x < 0.0 ? -b : b;
 }
 
-UR5Reacher::UR5Reacher(int max_episode_steps) {
+UR5Reacher::UR5Reacher(int max_episode_steps, bool reset_keeps_control)
+    : reset_keeps_control_(reset_keeps_control) {
   m_ = load_mjcf_string(ur5_reacher_mjcf(), "UR5Reacher");
   d_ = mj_makeData(m_);
   spec_.id = "UR5Reacher";
@@ -103,8 +104,10 @@ void UR5Reacher::reset(uint64_t seed) {
         wrist_height(goal_[1], goal_[2]) > 0.15)
       break;
   }
-  // Then the initial state (reset_sim), and one mj_step with the control the previous episode left.
-  const std::array<double, 3> ctrl = {d_->ctrl[0], d_->ctrl[1], d_->ctrl[2]};
+  // Then the initial state (reset_sim), and one mj_step with the control the previous episode left (the
+  // reference) or none.
+  std::array<double, 3> ctrl = {d_->ctrl[0], d_->ctrl[1], d_->ctrl[2]};
+  if (!reset_keeps_control_) ctrl = {0.0, 0.0, 0.0};
   mj_resetData(m_, d_);
   for (int i = 0; i < 3; ++i) d_->ctrl[i] = ctrl[static_cast<size_t>(i)];
   d_->qpos[0] = rng.uniform(-kPi / 8.0, kPi / 8.0);

@@ -27,8 +27,8 @@ class PendulumHAC final : public GoalTask {
   static constexpr double kMaxVelocity = 15.0;                // clip of the goal velocity
   static constexpr int kSubsteps = 10, kEpisodeSteps = 1000;
 
-  // max_episode_steps: -1 the task's 1000, 0 none.
-  explicit PendulumHAC(int max_episode_steps = -1);
+  // max_episode_steps: -1 the task's 1000, 0 none. reset_keeps_control: EnvOptions::reset_keeps_control.
+  explicit PendulumHAC(int max_episode_steps = -1, bool reset_keeps_control = true);
   const GoalTaskSpec& spec() const override { return spec_; }
   void reset(uint64_t seed) override;
   GoalStep step(std::span<const float> action) override;
@@ -57,6 +57,7 @@ class PendulumHAC final : public GoalTask {
   void write_obs();
   bool achieved() const;
   GoalTaskSpec spec_;
+  bool reset_keeps_control_ = true;
   double q_ = 0.0, qd_ = 0.0, ctrl_ = 0.0;  // ctrl_: the clamped control last applied (kept across resets)
   int64_t k_ = 0;
   double goal_angle_ = 0.0, goal_velocity_ = 0.0;

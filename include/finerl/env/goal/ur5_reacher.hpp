@@ -34,8 +34,8 @@ class UR5Reacher final : public GoalTask {
   static constexpr int kFrameSkip = 15, kEpisodeSteps = 600;
   static constexpr double kShoulderHeight = 0.089159, kUpperArm = 0.425, kForearm = 0.39225;
 
-  // max_episode_steps: -1 the task's 600, 0 none.
-  explicit UR5Reacher(int max_episode_steps = -1);
+  // max_episode_steps: -1 the task's 600, 0 none. reset_keeps_control: EnvOptions::reset_keeps_control.
+  explicit UR5Reacher(int max_episode_steps = -1, bool reset_keeps_control = true);
   ~UR5Reacher() override;
   UR5Reacher(const UR5Reacher&) = delete;
   UR5Reacher& operator=(const UR5Reacher&) = delete;
@@ -73,6 +73,7 @@ class UR5Reacher final : public GoalTask {
   GoalTaskSpec spec_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
+  bool reset_keeps_control_ = true;
   int64_t k_ = 0;
   std::array<double, 3> goal_{};
   std::array<float, 6> obs_{};
