@@ -1,10 +1,10 @@
 // The matplotlib script of `finerl report`, embedded so that an installed finerl needs no data files. It
 // reads curves.json (written by report_write.cpp) and draws, per task, mean +- 1 std learning curves against
 // env steps and against physical seconds; per env with several time divisors, one figure over physical
-// seconds. Goal tasks, where curves.json has them: per env the success rate and the level-0 subgoal
-// reachability thresholds (SRD) over env steps, per group the histogram of the HL actions' distances per
-// third of training (Fig. 5 of "Subgoal Reachability in Goal Conditioned Hierarchical Reinforcement
-// Learning"). Each figure has one legend, below its axes.
+// seconds and one of the final return and AULC against d. Goal tasks, where curves.json has them: per env
+// the success rate and the level-0 subgoal reachability thresholds (SRD) over env steps, per group the
+// histogram of the HL actions' distances per third of training (Fig. 5 of "Subgoal Reachability in Goal
+// Conditioned Hierarchical Reinforcement Learning"). Each figure has one legend, below its axes.
 #include "finerl/train/report.hpp"
 
 namespace finerl {
@@ -19,6 +19,7 @@ os.environ.setdefault("MPLCONFIGDIR", tempfile.mkdtemp(prefix="finerl-mpl-"))
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.ticker import NullLocator
 import numpy as np
 
 DPI = 100
@@ -132,6 +133,42 @@ def draw_dist(h, base, layout):
     ax.set_title(h["title"])
     finish(fig, [ax], base, h["file"], layout)
 
+def seeds(runs):
+    lo, hi = min(runs), max(runs)
+    return "n=%d" % lo if lo == hi else "n=%d–%d" % (lo, hi)
+
+def draw_vs_d(v, base, layout):
+    """Final return (left) and AULC (right) against the time divisor d: per group, mean +- 1 std over seeds
+    at each divisor it was run at, as error bars; d on a log axis with a tick at each divisor present. A
+    missing value (no run has it) is left out, not drawn as 0."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), dpi=DPI)
+    ds = sorted({int(d) for g in v["groups"] for d in g["d"]})
+    panels = (("final", "final return"), ("aulc", "AULC (mean return over training)"))
+    for ax, (key, ylabel) in zip(axes, panels):
+        drawn = False
+        for i, g in enumerate(v["groups"]):
+            x, m, s = arr(g["d"]), arr(g[key + "_mean"]), arr(g[key + "_std"])
+            ok = np.isfinite(x) & np.isfinite(m)
+            if not ok.any():
+                continue
+            sd = np.where(np.isfinite(s), s, 0.0)
+            ax.errorbar(x[ok], m[ok], yerr=sd[ok], color="C%d" % (i % 10), lw=1.6, marker="o", ms=4,
+                        capsize=3, label=wrap("%s (%s)" % (g["label"], seeds(g["runs"]))))
+            drawn = True
+        ax.set_xscale("log")
+        if ds:
+            ax.set_xlim(ds[0] / 1.25, ds[-1] * 1.25)
+        ax.set_xticks(ds)
+        ax.set_xticklabels([str(d) for d in ds])
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.set_xlabel("time divisor d (log axis)")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+        if not drawn:
+            ax.text(0.5, 0.5, "no data", ha="center", va="center", transform=ax.transAxes)
+    fig.suptitle(v["title"])
+    finish(fig, list(axes), base, v["file"], layout)
+
 def main(path, layout_path=None):
     base = os.path.dirname(os.path.abspath(path))
     with open(path) as f:
@@ -150,6 +187,8 @@ def main(path, layout_path=None):
         draw(ax, e["groups"], "seconds", "physical time [s]")
         ax.set_title(e["title"])
         finish(fig, [ax], base, e["file"], layout)
+    for v in data.get("vs_d", []):
+        draw_vs_d(v, base, layout)
     for e in data.get("success", []):
         draw_over_steps(e, base, layout, "evaluation success rate", ylim=(-0.03, 1.03))
     for e in data.get("srd", []):

@@ -298,6 +298,88 @@ FigureLabels figure_labels(const std::vector<const GroupResult*>& gs, bool with_
   return fl;
 }
 
+// The groups of one env as the env's figures label them (figure_labels without d), each with its groups in
+// d order: the lines of the final return / AULC against d figure and the rows of its table.
+struct VsDLine {
+  std::string label;                     // legend label (the all-d figure's, without "d=")
+  std::string row;                       // table row: the full group label, as in final.md
+  std::vector<const GroupResult*> at_d;  // one per divisor the group was run at, increasing d
+};
+std::vector<VsDLine> vs_d_lines(const std::vector<const GroupResult*>& gs, const FigureLabels& fl) {
+  std::map<std::string, VsDLine> by_row;    // sorted by label, as the rows of final.md
+  for (size_t i = 0; i < gs.size(); ++i) {  // gs is sorted by (d, algo, variant)
+    VsDLine& l = by_row[gs[i]->label()];
+    l.label = fl.labels[i];
+    l.row = gs[i]->label();
+    l.at_d.push_back(gs[i]);
+  }
+  std::vector<VsDLine> out;
+  for (auto& [row, l] : by_row) out.push_back(std::move(l));
+  return out;
+}
+
+nlohmann::json vs_d_json(const VsDLine& l) {
+  nlohmann::json j;
+  j["label"] = l.label;
+  std::vector<int> ds, runs, final_n, aulc_n;
+  std::vector<double> final_mean, final_std, aulc_mean, aulc_std;
+  for (const auto* g : l.at_d) {
+    ds.push_back(g->time_divisor);
+    runs.push_back(static_cast<int>(g->run_dirs.size()));
+    final_mean.push_back(g->final_return.mean);
+    final_std.push_back(g->final_return.std);
+    final_n.push_back(g->final_return.n);
+    aulc_mean.push_back(g->aulc.mean);
+    aulc_std.push_back(g->aulc.std);
+    aulc_n.push_back(g->aulc.n);
+  }
+  j["d"] = ds;
+  j["runs"] = runs;
+  j["final_mean"] = nums_json(final_mean);  // null where no run has the value
+  j["final_std"] = nums_json(final_std);
+  j["final_n"] = final_n;
+  j["aulc_mean"] = nums_json(aulc_mean);
+  j["aulc_std"] = nums_json(aulc_std);
+  j["aulc_n"] = aulc_n;
+  return j;
+}
+
+// Rows = group labels, columns = d; cells "final / AULC", each part as in final.md / aulc.md (bold: the
+// column's best of that metric, "(n=1)" for a single run).
+std::string vs_d_md(const std::vector<VsDLine>& lines, const std::set<int>& ds) {
+  std::string md = "| Algorithm |";
+  for (int d : ds) md += " d=" + std::to_string(d) + " |";
+  md += "\n|---|";
+  for (size_t i = 0; i < ds.size(); ++i) md += "---|";
+  md += "\n";
+  auto at = [](const VsDLine& l, int d) -> const GroupResult* {
+    for (const auto* g : l.at_d)
+      if (g->time_divisor == d) return g;
+    return nullptr;
+  };
+  const Metric& final_m = metrics()[0];
+  const Metric& aulc_m = metrics()[1];
+  std::map<int, std::pair<double, double>> best;  // d -> (final, AULC)
+  for (int d : ds) {
+    std::vector<Stat> finals, aulcs;
+    for (const auto& l : lines)
+      if (const auto* g = at(l, d)) finals.push_back(final_m.get(*g)), aulcs.push_back(aulc_m.get(*g));
+    best[d] = {best_of(finals, final_m.higher_is_better), best_of(aulcs, aulc_m.higher_is_better)};
+  }
+  for (const auto& l : lines) {
+    md += "| " + md_escape(l.row) + " |";
+    for (int d : ds) {
+      md += ' ';
+      if (const auto* g = at(l, d))
+        md += cell(final_m.get(*g), final_m.fmt, best[d].first, /*mark_n=*/1) + " / " +
+              cell(aulc_m.get(*g), aulc_m.fmt, best[d].second, /*mark_n=*/1);
+      md += " |";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
 std::string default_python() {
   if (fs::exists("/usr/bin/python3")) return "/usr/bin/python3";
   return "python3";
@@ -438,6 +520,25 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
     cj["envs"].push_back(ej);
     env_figs.push_back(env);
   }
+  // Final return and AULC against d, for the same envs: one line per group label, one point per divisor the
+  // group was run at; its table tables/<env>-vs-d.md.
+  std::map<std::string, std::string> vs_d_table_of;  // env -> Markdown table
+  for (const auto& [env, ds] : divisors_of_env) {
+    if (ds.size() < 2) continue;
+    std::vector<const GroupResult*> gs;
+    for (const auto& g : groups)
+      if (g.env == env) gs.push_back(&g);
+    const FigureLabels fl = figure_labels(gs, /*with_d=*/false);
+    const std::vector<VsDLine> lines = vs_d_lines(gs, fl);
+    nlohmann::json vj;
+    vj["title"] = env + fl.common + ": final return and AULC against the time divisor d (mean ± 1 std)";
+    vj["file"] = "curves/" + env + "-vs-d.png";
+    vj["groups"] = nlohmann::json::array();
+    for (const auto& l : lines) vj["groups"].push_back(vs_d_json(l));
+    cj["vs_d"].push_back(vj);
+    vs_d_table_of[env] = vs_d_md(lines, ds);
+    write_file(out / "tables" / (env + "-vs-d.md"), vs_d_table_of[env]);
+  }
   // Goal tasks, where the columns exist: per env the success rate and the level-0 SRD per key over env
   // steps; per group the HL-action distance histogram per third of training (the ASRD paper's Fig. 5).
   // These keys are absent from curves.json otherwise.
@@ -514,6 +615,7 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   ReportFiles files;
   if (opt.plots && !groups.empty()) {
     for (const auto& t : tasks) fs::remove(out / "curves" / (t + ".png"), ec);
+    for (const auto& [env, table] : vs_d_table_of) fs::remove(out / "curves" / (env + "-vs-d.png"), ec);
     for (const auto& [env, files_of] : goal_figs_of_env)
       for (const auto& f : files_of) fs::remove(out / f, ec);
     for (const auto& [g, f] : dist_fig_of) fs::remove(out / f, ec);
@@ -530,8 +632,10 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   }
   for (const auto& t : tasks)
     if (fs::exists(out / "curves" / (t + ".png"))) files.pngs.push_back("curves/" + t + ".png");
-  for (const auto& e : env_figs)
+  for (const auto& e : env_figs) {
     if (fs::exists(out / "curves" / (e + "-all-d.png"))) files.pngs.push_back("curves/" + e + "-all-d.png");
+    if (fs::exists(out / "curves" / (e + "-vs-d.png"))) files.pngs.push_back("curves/" + e + "-vs-d.png");
+  }
   for (const auto& [env, files_of] : goal_figs_of_env)
     for (const auto& f : files_of)
       if (fs::exists(out / f)) files.pngs.push_back(f);
@@ -572,9 +676,15 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
     md += "## Success AULC (mean success rate over training)\n\n" +
           matrix_md(groups, success_tasks, success_labels, success_aulc_m) + "\n";
   }
-  for (const auto& e : env_figs)
+  for (const auto& e : env_figs) {
     if (fs::exists(out / "curves" / (e + "-all-d.png")))
       md += "## " + e + " over physical time\n\n![" + e + "](curves/" + e + "-all-d.png)\n\n";
+    md += "## " + e + " against the time divisor d\n\n";
+    if (fs::exists(out / "curves" / (e + "-vs-d.png")))
+      md += "![" + e + " against d](curves/" + e + "-vs-d.png)\n\n";
+    md += "Final return / AULC per time divisor (mean ± std over seeds). Table: [tables/" + e +
+          "-vs-d.md](tables/" + e + "-vs-d.md)\n\n" + vs_d_table_of[e] + "\n";
+  }
   for (const auto& [env, files_of] : goal_figs_of_env) {
     std::string figs;
     for (const auto& f : files_of)

@@ -353,7 +353,7 @@ TEST(Report, LegendsStayOutOfTheAxesAndInsideTheFigure) {
                           " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto layout = nlohmann::json::parse(slurp(out / "layout.json"));
-  ASSERT_EQ(layout.size(), 3u);  // Hopper-d1, Hopper-d2, Hopper-all-d
+  ASSERT_EQ(layout.size(), 4u);  // Hopper-d1, Hopper-d2, Hopper-all-d, Hopper-vs-d
   auto overlap = [](const nlohmann::json& a, const nlohmann::json& b) {
     return a[0].get<double>() < b[2].get<double>() && b[0].get<double>() < a[2].get<double>() &&
            a[1].get<double>() < b[3].get<double>() && b[1].get<double>() < a[3].get<double>();
@@ -366,6 +366,104 @@ TEST(Report, LegendsStayOutOfTheAxesAndInsideTheFigure) {
     const auto& f = fig["figure"];
     for (int i : {0, 1}) EXPECT_GE(leg[i].get<double>(), f[i].get<double>() - 0.5) << leg << " in " << f;
     for (int i : {2, 3}) EXPECT_LE(leg[i].get<double>(), f[i].get<double>() + 0.5) << leg << " in " << f;
+  }
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
+// Envs run at two or more divisors get the final return and AULC against d: one line per group label, a
+// point per divisor the group has (a group at one d is a single point), missing values null, not 0; and a
+// table of "final / AULC" cells. A report of one d has neither.
+TEST(Report, FinalAndAulcAgainstTheTimeDivisor) {
+  const fs::path root = temp_dir("vs_d");
+  // acer at d = 1: finals 30, 60, AULCs 15, 30; at d = 3: finals 12, 24, AULCs 6, 12.
+  make_run(root / "acer1_0", "acer", "Pendulum", 1, 0, {{0, 0}, {100, 10}, {200, 20}, {300, 30}});
+  make_run(root / "acer1_1", "acer", "Pendulum", 1, 1, {{0, 0}, {100, 20}, {200, 40}, {300, 60}});
+  make_run(root / "acer3_0", "acer", "Pendulum", 3, 0, {{0, 0}, {100, 4}, {200, 8}, {300, 12}});
+  make_run(root / "acer3_1", "acer", "Pendulum", 3, 1, {{0, 0}, {100, 8}, {200, 16}, {300, 24}});
+  // sac: one seed per d; at d = 3 its last evaluation has no return (no final value), AULC (5 + 15) / 2.
+  make_run(root / "sac1", "sac", "Pendulum", 1, 0, {{0, 10}, {100, 30}, {200, 50}, {300, 70}});
+  make_run(root / "sac3", "sac", "Pendulum", 3, 0, {{0, 0}, {100, 10}, {200, 20}, {300, kNaN}});
+  // ppo at d = 1 only: final 100, AULC 50. Ant is run at one d: no figure of its own.
+  make_run(root / "ppo1", "ppo", "Pendulum", 1, 0, {{0, 0}, {100, 100}});
+  make_run(root / "ant", "acer", "Ant", 1, 0, {{0, -10}, {100, 10}});
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 6u);
+  const fs::path out = root / "report";
+  ReportOptions opt;
+  opt.out_dir = out.string();
+  opt.plots = std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+  const ReportFiles files = write_report(groups, opt);
+
+  const auto cj = nlohmann::json::parse(slurp(out / "curves.json"));
+  ASSERT_TRUE(cj.contains("vs_d"));
+  ASSERT_EQ(cj["vs_d"].size(), 1u);  // Pendulum only
+  const auto& v = cj["vs_d"][0];
+  EXPECT_EQ(v["file"], "curves/Pendulum-vs-d.png");
+  EXPECT_EQ(v["title"], "Pendulum: final return and AULC against the time divisor d (mean ± 1 std)");
+  ASSERT_EQ(v["groups"].size(), 3u);
+  const auto& acer = v["groups"][0];
+  EXPECT_EQ(acer["label"], "acer");
+  EXPECT_EQ(acer["d"], nlohmann::json({1, 3}));
+  EXPECT_EQ(acer["runs"], nlohmann::json({2, 2}));
+  EXPECT_EQ(acer["final_mean"], nlohmann::json({45.0, 18.0}));
+  EXPECT_EQ(acer["final_std"], nlohmann::json({15.0, 6.0}));
+  EXPECT_EQ(acer["final_n"], nlohmann::json({2, 2}));
+  EXPECT_EQ(acer["aulc_mean"], nlohmann::json({22.5, 9.0}));
+  EXPECT_EQ(acer["aulc_std"], nlohmann::json({7.5, 3.0}));
+  EXPECT_EQ(acer["aulc_n"], nlohmann::json({2, 2}));
+  const auto& ppo = v["groups"][1];
+  EXPECT_EQ(ppo["label"], "ppo");
+  EXPECT_EQ(ppo["d"], nlohmann::json({1}));  // a single point
+  EXPECT_EQ(ppo["final_mean"], nlohmann::json({100.0}));
+  EXPECT_EQ(ppo["aulc_mean"], nlohmann::json({50.0}));
+  const auto& sac = v["groups"][2];
+  EXPECT_EQ(sac["label"], "sac");
+  EXPECT_EQ(sac["d"], nlohmann::json({1, 3}));
+  EXPECT_EQ(sac["final_mean"], nlohmann::json({70.0, nullptr}));  // no final value at d = 3: null
+  EXPECT_EQ(sac["final_std"], nlohmann::json({0.0, nullptr}));
+  EXPECT_EQ(sac["final_n"], nlohmann::json({1, 0}));
+  EXPECT_EQ(sac["aulc_mean"], nlohmann::json({40.0, 10.0}));
+  EXPECT_EQ(sac["aulc_n"], nlohmann::json({1, 1}));
+
+  // Bold per column and metric where two or more groups have it (d = 3 has one final value: none bold).
+  const std::string table = slurp(out / "tables" / "Pendulum-vs-d.md");
+  EXPECT_EQ(table,
+            "| Algorithm | d=1 | d=3 |\n|---|---|---|\n"
+            "| acer | 45.0 ± 15.0 / 22.5 ± 7.5 | 18.0 ± 6.0 / 9.0 ± 3.0 |\n"
+            "| ppo | **100.0** (n=1) / **50.0** (n=1) |  |\n"
+            "| sac | 70.0 (n=1) / 40.0 (n=1) | – / **10.0** (n=1) |\n");
+  EXPECT_FALSE(fs::exists(out / "tables" / "Ant-vs-d.md"));
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("## Pendulum against the time divisor d\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("[tables/Pendulum-vs-d.md](tables/Pendulum-vs-d.md)\n\n" + table), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("Ant against"), std::string::npos) << md;
+  if (opt.plots) {
+    EXPECT_TRUE(files.plot_error.empty()) << files.plot_error;
+    const std::string png = "curves/Pendulum-vs-d.png";
+    ASSERT_TRUE(fs::exists(out / png));
+    EXPECT_GT(fs::file_size(out / png), 10000u);
+    EXPECT_EQ(slurp(out / png).substr(1, 3), "PNG");
+    EXPECT_NE(std::find(files.pngs.begin(), files.pngs.end(), png), files.pngs.end());
+    EXPECT_NE(md.find("![Pendulum against d](" + png + ")"), std::string::npos) << md;
+    EXPECT_FALSE(fs::exists(out / "curves" / "Ant-vs-d.png"));
+  }
+
+  // Runs at one d only: no vs_d key, no table, no figure, no section.
+  std::vector<RunData> d1;
+  for (auto& r : runs)
+    if (r.time_divisor == 1) d1.push_back(r);
+  const fs::path out1 = root / "report_d1";
+  opt.out_dir = out1.string();
+  const ReportFiles files1 = write_report(analyse_runs(d1), opt);
+  EXPECT_FALSE(nlohmann::json::parse(slurp(out1 / "curves.json")).contains("vs_d"));
+  EXPECT_FALSE(fs::exists(out1 / "tables" / "Pendulum-vs-d.md"));
+  EXPECT_FALSE(fs::exists(out1 / "curves" / "Pendulum-vs-d.png"));
+  EXPECT_EQ(slurp(out1 / "report.md").find("against the time divisor"), std::string::npos);
+  if (opt.plots) {
+    EXPECT_TRUE(files1.plot_error.empty()) << files1.plot_error;
   }
   if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
 }
