@@ -45,13 +45,13 @@ class Env(_EnvBase):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, name, time_divisor=1, *, max_episode_steps=-1, rescale_actions=True,
-                 goal_view="flat", velocity_scale=1.0, ctrl_cost_on_raw_action=False, render_mode=None,
-                 width=480, height=480):
+                 goal_view="flat", velocity_scale=1.0, ctrl_cost_on_raw_action=False, reset_keeps_control=True,
+                 render_mode=None, width=480, height=480):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode = {render_mode!r}: must be None or 'rgb_array'")
         self._env = _finerl.Env(name, time_divisor, max_episode_steps, rescale_actions, goal_view,
                                 velocity_scale=velocity_scale, ctrl_cost_on_raw_action=ctrl_cost_on_raw_action,
-                                render_width=width, render_height=height)
+                                reset_keeps_control=reset_keeps_control, render_width=width, render_height=height)
         self.render_mode = render_mode
         self.observation_space = box(self._env.observation_low, self._env.observation_high)
         self.action_space = box(self._env.action_low, self._env.action_high)
@@ -63,7 +63,8 @@ class Env(_EnvBase):
                             {"time_divisor": time_divisor, "max_episode_steps": max_episode_steps,
                              "rescale_actions": rescale_actions, "goal_view": goal_view,
                              "velocity_scale": velocity_scale,
-                             "ctrl_cost_on_raw_action": ctrl_cost_on_raw_action})
+                             "ctrl_cost_on_raw_action": ctrl_cost_on_raw_action,
+                             "reset_keeps_control": reset_keeps_control})
         self._np_random_fallback = None
 
     @property
@@ -132,7 +133,9 @@ def make_env(name, time_divisor=1, **options) -> Env:
     task's limit x d, 0: none), ``rescale_actions`` (True: actions in [-1, 1]), ``goal_view`` ('flat' |
     'hierarchy', goal tasks), ``velocity_scale`` (MuJoCo tasks: the observation's velocities x k, default 1),
     ``ctrl_cost_on_raw_action`` (MuJoCo tasks: the control cost charges the unclipped action),
-    ``render_mode`` (None | 'rgb_array'), ``width``, ``height``."""
+    ``reset_keeps_control`` (PendulumHAC and UR5Reacher: True, the default, the reference's reset, whose one
+    physics step applies the previous episode's last control; False: zero control, so the seed alone fixes the
+    first observation, as Gymnasium asks), ``render_mode`` (None | 'rgb_array'), ``width``, ``height``."""
     return Env(name, time_divisor, **options)
 
 

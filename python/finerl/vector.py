@@ -21,13 +21,14 @@ class VecEnv:
 
     def __init__(self, name, num_envs, time_divisor=1, *, threads=1, autoreset_mode="next_step",
                  max_episode_steps=-1, rescale_actions=True, goal_view="flat", velocity_scale=1.0,
-                 ctrl_cost_on_raw_action=False):
+                 ctrl_cost_on_raw_action=False, reset_keeps_control=True):
         self._vec = _finerl.VecEnv(name, num_envs, time_divisor, max_episode_steps, rescale_actions, goal_view,
                                    velocity_scale=velocity_scale, ctrl_cost_on_raw_action=ctrl_cost_on_raw_action,
-                                   threads=threads, autoreset_mode=autoreset_mode)
+                                   reset_keeps_control=reset_keeps_control, threads=threads,
+                                   autoreset_mode=autoreset_mode)
         probe = Env(name, time_divisor, max_episode_steps=max_episode_steps, rescale_actions=rescale_actions,
                     goal_view=goal_view, velocity_scale=velocity_scale,
-                    ctrl_cost_on_raw_action=ctrl_cost_on_raw_action)
+                    ctrl_cost_on_raw_action=ctrl_cost_on_raw_action, reset_keeps_control=reset_keeps_control)
         self.num_envs = num_envs
         self.single_observation_space = probe.observation_space
         self.single_action_space = probe.action_space

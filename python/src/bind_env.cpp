@@ -198,7 +198,8 @@ py::array_t<float> copy_to_numpy(std::span<const float> v) {
 }
 
 EnvOptions env_options(int time_divisor, int max_episode_steps, bool rescale_actions,
-                       const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action) {
+                       const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action,
+                       bool reset_keeps_control) {
   Config c;  // the config keys' own reader, so that ranges and messages are those of env.*
   c.set("env.time_divisor", std::to_string(time_divisor));
   c.set("env.max_episode_steps", std::to_string(max_episode_steps));
@@ -208,6 +209,7 @@ EnvOptions env_options(int time_divisor, int max_episode_steps, bool rescale_act
   // YAML spellings the key's reader refuses as "not a finite number".
   c.set("env.velocity_scale", format_double(velocity_scale));
   c.set("env.ctrl_cost_on_raw_action", ctrl_cost_on_raw_action ? "true" : "false");
+  c.set("env.reset_keeps_control", reset_keeps_control ? "true" : "false");
   return env_options_from_config(c);
 }
 
@@ -215,16 +217,16 @@ void bind_env(py::module_& m) {
   py::class_<NativeEnv>(m, "Env")
       .def(py::init([](const std::string& name, int time_divisor, int max_episode_steps, bool rescale_actions,
                        const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action,
-                       int render_width, int render_height) {
+                       bool reset_keeps_control, int render_width, int render_height) {
              return NativeEnv(name,
                               env_options(time_divisor, max_episode_steps, rescale_actions, goal_view,
-                                          velocity_scale, ctrl_cost_on_raw_action),
+                                          velocity_scale, ctrl_cost_on_raw_action, reset_keeps_control),
                               render_width, render_height);
            }),
            py::arg("name"), py::arg("time_divisor") = 1, py::arg("max_episode_steps") = -1,
            py::arg("rescale_actions") = true, py::arg("goal_view") = "flat", py::arg("velocity_scale") = 1.0,
-           py::arg("ctrl_cost_on_raw_action") = false, py::arg("render_width") = 480,
-           py::arg("render_height") = 480)
+           py::arg("ctrl_cost_on_raw_action") = false, py::arg("reset_keeps_control") = true,
+           py::arg("render_width") = 480, py::arg("render_height") = 480)
       .def("reset", &NativeEnv::reset, py::arg("seed") = py::none())
       .def("step", &NativeEnv::step, py::arg("action"))
       .def("render", &NativeEnv::render)
@@ -255,15 +257,16 @@ void bind_env(py::module_& m) {
       "rollout",
       [](const std::string& name, const py::handle& actions, uint64_t seed, int time_divisor,
          int max_episode_steps, bool rescale_actions, const std::string& goal_view, double velocity_scale,
-         bool ctrl_cost_on_raw_action) {
+         bool ctrl_cost_on_raw_action, bool reset_keeps_control) {
         return rollout(name,
                        env_options(time_divisor, max_episode_steps, rescale_actions, goal_view,
-                                   velocity_scale, ctrl_cost_on_raw_action),
+                                   velocity_scale, ctrl_cost_on_raw_action, reset_keeps_control),
                        seed, actions);
       },
       py::arg("name"), py::arg("actions"), py::arg("seed") = 0, py::arg("time_divisor") = 1,
       py::arg("max_episode_steps") = -1, py::arg("rescale_actions") = true, py::arg("goal_view") = "flat",
-      py::arg("velocity_scale") = 1.0, py::arg("ctrl_cost_on_raw_action") = false);
+      py::arg("velocity_scale") = 1.0, py::arg("ctrl_cost_on_raw_action") = false,
+      py::arg("reset_keeps_control") = true);
 }
 
 }  // namespace finerl::python

@@ -94,20 +94,21 @@ void bind_vec_env(py::module_& m) {
   py::class_<NativeVecEnv>(m, "VecEnv")
       .def(py::init([](const std::string& name, int n, int time_divisor, int max_episode_steps,
                        bool rescale_actions, const std::string& goal_view, double velocity_scale,
-                       bool ctrl_cost_on_raw_action, int threads, const std::string& autoreset_mode) {
+                       bool ctrl_cost_on_raw_action, bool reset_keeps_control, int threads,
+                       const std::string& autoreset_mode) {
              if (threads < 1)
                throw UsageError("threads = " + std::to_string(threads) + " is out of range: must be >= 1");
              return std::make_unique<NativeVecEnv>(
                  name, n,
                  env_options(time_divisor, max_episode_steps, rescale_actions, goal_view, velocity_scale,
-                             ctrl_cost_on_raw_action),
+                             ctrl_cost_on_raw_action, reset_keeps_control),
                  threads, autoreset_mode);
            }),
            py::arg("name"), py::arg("num_envs"), py::arg("time_divisor") = 1,
            py::arg("max_episode_steps") = -1, py::arg("rescale_actions") = true,
            py::arg("goal_view") = "flat", py::arg("velocity_scale") = 1.0,
-           py::arg("ctrl_cost_on_raw_action") = false, py::arg("threads") = 1,
-           py::arg("autoreset_mode") = "next_step")
+           py::arg("ctrl_cost_on_raw_action") = false, py::arg("reset_keeps_control") = true,
+           py::arg("threads") = 1, py::arg("autoreset_mode") = "next_step")
       .def("reset", &NativeVecEnv::reset, py::arg("seeds"))
       .def("step", &NativeVecEnv::step, py::arg("actions"))
       .def_property_readonly("num_envs", [](const NativeVecEnv& v) { return v.vec().num_envs(); })

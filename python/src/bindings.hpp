@@ -25,8 +25,9 @@ py::array_t<float, py::array::c_style | py::array::forcecast> float_array(const 
 // A new float32 numpy array holding a copy of `v` (shape (v.size(),)).
 py::array_t<float> copy_to_numpy(std::span<const float> v);
 // EnvOptions from make_env's keyword arguments (time_divisor, max_episode_steps, rescale_actions, goal_view,
-// velocity_scale, ctrl_cost_on_raw_action), checked like the config keys env.*.
+// velocity_scale, ctrl_cost_on_raw_action, reset_keeps_control), checked like the config keys env.*.
 EnvOptions env_options(int time_divisor, int max_episode_steps, bool rescale_actions,
-                       const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action);
+                       const std::string& goal_view, double velocity_scale, bool ctrl_cost_on_raw_action,
+                       bool reset_keeps_control);
 
 }  // namespace finerl::python

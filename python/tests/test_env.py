@@ -255,3 +255,48 @@ def test_ctrl_cost_on_raw_action_charges_the_unclipped_action():
     assert again.step(outside)[1] == rr
     ref = finerl.rollout("HalfCheetah", np.stack([inside, outside]), seed=2, ctrl_cost_on_raw_action=True)
     np.testing.assert_array_equal(ref["rewards"], [r_inside, rr])
+
+
+def first_obs_after_a_pushed_episode(name, seed, **options):
+    """reset(seed) of an env whose previous episode was driven with the largest action (1 in the agent's box),
+    to its end or for 200 steps."""
+    env = finerl.make_env(name, **options)
+    env.reset(seed=1)
+    push = np.ones(env.action_space.shape, np.float32)
+    for _ in range(200):
+        _, _, terminated, truncated, _ = env.step(push)
+        if terminated or truncated:
+            break
+    return env.reset(seed=seed)[0], env
+
+
+@pytest.mark.parametrize("name", ["PendulumHAC", "UR5Reacher"])
+def test_reset_keeps_control_false_makes_the_seed_alone_fix_the_first_observation(name):
+    fresh, _ = finerl.make_env(name, reset_keeps_control=False).reset(seed=9)
+    # A fresh env has no leftover control, so both settings start the same.
+    np.testing.assert_array_equal(fresh, finerl.make_env(name).reset(seed=9)[0])
+    zeroed, env = first_obs_after_a_pushed_episode(name, 9, reset_keeps_control=False)
+    np.testing.assert_array_equal(zeroed, fresh)
+    # The default (the reference's reset) steps the physics with the leftover control: another first state.
+    kept, _ = first_obs_after_a_pushed_episode(name, 9)
+    assert not np.array_equal(kept, fresh)
+    # spec.make() and rollout keep the option.
+    assert env.spec.kwargs["reset_keeps_control"] is False
+    assert finerl.make_env(name).spec.kwargs["reset_keeps_control"] is True
+    again = env.spec.make()
+    again.reset(seed=1)
+    again.step(np.ones(again.action_space.shape, np.float32))
+    np.testing.assert_array_equal(again.reset(seed=9)[0], fresh)
+    actions = np.ones((3, *env.action_space.shape), np.float32)
+    ref = finerl.rollout(name, actions, seed=9, reset_keeps_control=False)
+    np.testing.assert_array_equal(ref["obs"][0], fresh)
+
+
+def test_reset_keeps_control_is_refused_for_other_envs():
+    message = "env.reset_keeps_control applies to PendulumHAC and UR5Reacher"
+    with pytest.raises(finerl.UsageError, match=message) as e:
+        finerl.make_env("Hopper", reset_keeps_control=False)
+    assert isinstance(e.value, ValueError) and "not to Hopper" in str(e.value)
+    with pytest.raises(finerl.UsageError, match="env.reset_keeps_control"):
+        finerl.rollout("Pendulum", np.zeros((1, 1), np.float32), reset_keeps_control=False)
+    finerl.make_env("Hopper", reset_keeps_control=True)  # the default is no option

@@ -134,3 +134,34 @@ def test_mujoco_options_reach_every_copy(options):
             break
     with pytest.raises(finerl.UsageError, match="applies to the MuJoCo tasks"):
         finerl.make_vec_env("Pendulum", 2, **options)
+
+
+@pytest.mark.parametrize("name", ["PendulumHAC", "UR5Reacher"])
+@pytest.mark.parametrize("keep", [False, True])
+def test_reset_keeps_control_reaches_every_copy(name, keep):
+    vec = finerl.make_vec_env(name, 2, threads=2, reset_keeps_control=keep)
+    single = [finerl.make_env(name, reset_keeps_control=keep) for _ in range(2)]
+    assert vec.spec.kwargs["reset_keeps_control"] is keep
+    first, _ = vec.reset(seed=7)
+    for i, e in enumerate(single):
+        np.testing.assert_array_equal(first[i], e.reset(seed=7 + i)[0])
+    push = np.ones(vec.action_space.shape, np.float32)  # the largest action, left over at the next reset
+    for _ in range(20):
+        obs, rewards, terminated, truncated, _ = vec.step(push)
+        for i, e in enumerate(single):
+            o, r, term, trunc, _ = e.step(push[i])
+            np.testing.assert_array_equal(obs[i], o)
+            assert rewards[i] == r and terminated[i] == term and truncated[i] == trunc
+        assert not (terminated.any() or truncated.any())
+    again, _ = vec.reset(seed=7)
+    for i, e in enumerate(single):
+        np.testing.assert_array_equal(again[i], e.reset(seed=7 + i)[0])
+    if keep:  # the reference's reset: the leftover control changes the first state
+        assert not np.array_equal(again, first)
+    else:  # zero control: the seed alone fixes it
+        np.testing.assert_array_equal(again, first)
+
+
+def test_reset_keeps_control_is_refused_for_other_envs():
+    with pytest.raises(finerl.UsageError, match="env.reset_keeps_control applies to PendulumHAC and UR5Reacher"):
+        finerl.make_vec_env("Hopper", 2, reset_keeps_control=False)
