@@ -1123,3 +1123,119 @@ TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
     EXPECT_NEAR(got.d_abs, l.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
   }
 }
+
+// ---- ACER-n's and SusACER's updates on the engine against LibTorch autograd on their losses
+
+namespace {
+// Random trajectories (as push_random_steps) with the behaviour data of a slightly older Gaussian policy:
+// ACER-n stores ln pi_old(a_t); SusACER ln pi_env, ln pi_a and the step kind (chosen, sustained, forced) of a
+// policy whose decision probability was p_old.
+void push_white_steps(AcerCore& core, int steps, uint64_t seed, bool susacer, double std, double p_old) {
+  Rng rng(seed);
+  const auto od = static_cast<size_t>(core.obs_dim), ad = static_cast<size_t>(core.act_dim);
+  std::vector<float> obs(od), next(od), action(ad), mean(ad);
+  auto draw = [&rng](std::vector<float>& v, double scale) {
+    for (auto& x : v) x = static_cast<float>(scale * rng.normal());
+  };
+  draw(obs, 2.0);
+  for (int t = 0; t < steps; ++t) {
+    core.actor_mean(obs, mean);
+    double logp_old = 0.0;
+    for (size_t i = 0; i < ad; ++i) {
+      const double m_old = mean[i] + 0.05 * rng.normal();
+      action[i] = static_cast<float>(m_old + std * rng.normal());
+      logp_old += ln_normal(action[i], m_old, std);
+    }
+    if (!susacer) {
+      core.behaviour[0] = static_cast<float>(logp_old);
+    } else {
+      const int kind = static_cast<int>(rng.below(3));  // 0 chosen, 1 sustained, 2 forced
+      core.behaviour[kLogPiA] = static_cast<float>(logp_old);
+      core.behaviour[kLogPiEnv] = static_cast<float>(kind == 1   ? std::log(1.0 - p_old)
+                                                     : kind == 0 ? std::log(p_old) + logp_old
+                                                                 : logp_old);
+      core.behaviour[kKind] = static_cast<float>(kind);
+    }
+    draw(next, 2.0);
+    const bool terminated = rng.bernoulli(0.06), truncated = !terminated && rng.bernoulli(0.06);
+    core.push(Transition{obs, action, rng.normal(), terminated, terminated || truncated, next});
+    if (terminated || truncated)
+      draw(obs, 2.0);
+    else
+      obs = next;
+  }
+}
+
+torch::Tensor flat_grad(const torch::Tensor& loss, const std::vector<torch::Tensor>& params) {
+  std::vector<torch::Tensor> v;
+  for (const auto& t : torch::autograd::grad({loss}, params, {}, true)) v.push_back(t.reshape(-1));
+  return torch::cat(v);
+}
+
+void expect_same_gradient(const torch::Tensor& ref, const std::vector<float>& mine, const char* what) {
+  ASSERT_EQ(ref.numel(), static_cast<int64_t>(mine.size())) << what;
+  const double scale = ref.abs().max().item<double>();
+  EXPECT_GT(scale, 1e-6) << what;
+  double worst = 0.0;
+  for (size_t i = 0; i < mine.size(); ++i)
+    worst = std::max(worst, std::abs(ref[static_cast<int64_t>(i)].item<double>() - mine[i]));
+  EXPECT_LT(worst / scale, 2e-5) << what << ": worst |difference| " << worst << " of max |gradient| "
+                                 << scale;
+}
+}  // namespace
+
+TEST(Gradients, AcerNAndSusacerEngineGradientsEqualAutogradOfTheLibTorchLosses) {
+  const EnvSpec spec = box_spec(5, 3);
+  for (const bool susacer : {false, true})
+    for (const int n : {1, 4, 7}) {
+      SCOPED_TRACE(std::string(susacer ? "susacer" : "acer-n") + ", n = " + std::to_string(n));
+      CommonConfig cc;
+      cc.batch_size = 64;
+      cc.actor_hidden = {16, 8};
+      cc.critic_hidden = {12, 6};
+      cc.memory_size = 1000;
+      cc.beta = 0.3;
+      const std::string name = susacer ? "susacer" : "acer-n";
+      AcerCore core(AgentContext{spec, Config{}, 5}, name, cc, 0, susacer ? kSusBehaviourDim : 1);
+      {
+        torch::NoGradGuard g;  // some means outside [-1, 1]: the bound penalty's gradient is exercised
+        for (float& x : core.actor_params.values()) x *= 3.0f;
+      }
+      const double sd = 0.35;
+      push_white_steps(core, 400, 13, susacer, sd, 0.5);
+      const auto& w = core.sample_window_batch(n, /*flagged_starts=*/false);
+      WhiteWindowScratch scratch;
+      std::vector<float> ga(core.actor_params.size(), 1.0f), gc(core.critic_params.size(), 1.0f);
+      LossStats got;
+      Losses ref;
+      const auto sd_t = torch::full({3}, sd, torch::kFloat32);
+      const auto wt = window_tensors(w, 5, 3, susacer ? kSusBehaviourDim : 1);
+      if (susacer) {
+        const SusacerParams p{.gamma = 0.95, .b = 2.5, .beta = cc.beta, .p = 0.4, .log_weight = -0.2};
+        got = susacer_gradients(w, core.dense_nets(), sd, p, scratch, ga, gc);
+        ref = susacer_losses(wt, *core.actor, *core.critic, sd_t, p);
+      } else {
+        white_window_forward(w, core.dense_nets(), sd, scratch);
+        for (size_t r = 0; r < static_cast<size_t>(w.batch * w.max_len); ++r)
+          scratch.log_ratio[r] = scratch.logpa[r] - w.behaviour[r];
+        got = white_window_gradients(w, core.dense_nets(), {sd, 0.95, 2.5, cc.beta}, scratch, ga, gc);
+        ref = acer_n_losses(wt, *core.actor, *core.critic, sd_t, 0.95, 2.5, cc.beta);
+      }
+      expect_same_gradient(flat_grad(ref.actor, core.actor->parameters()), ga, "actor gradient");
+      expect_same_gradient(flat_grad(ref.critic, core.critic->parameters()), gc, "critic gradient");
+      const double tol = 1e-4;
+      EXPECT_NEAR(got.actor_loss, ref.actor.item<double>(), tol * (1 + std::abs(got.actor_loss)));
+      EXPECT_NEAR(got.critic_loss, ref.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
+      EXPECT_NEAR(got.rho_mean, ref.rho.mean().item<double>(), tol);
+      EXPECT_NEAR(got.rho_max, ref.rho.max().item<double>(), tol);
+      EXPECT_NEAR(got.d_mean, ref.d.mean().item<double>(), tol * (1 + std::abs(got.d_mean)));
+      EXPECT_NEAR(got.d_abs, ref.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
+      EXPECT_GT(got.rho_mean, 0.1);  // ratios of order 1: the advantage terms are exercised
+      EXPECT_GT(got.bound_penalty, 0.0);
+      int cut = 0;
+      for (int b = 0; b < w.batch; ++b) cut += w.length[static_cast<size_t>(b)] < n;
+      if (n > 1) {
+        EXPECT_GT(cut, 0);  // windows cut at episode ends: the m > L repetition is exercised
+      }
+    }
+}

@@ -14,6 +14,8 @@ struct AcerNConfig {
   static AcerNConfig from(const Config& c, const EnvSpec& spec);
 };
 
+// In LibTorch: the reference that the agent's update on the engine (white_window_forward / _gradients, with the
+// log-ratio ln pi(a_k|s_k) - ln pi_old(a_k|s_k)) is tested against.
 Losses acer_n_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                      const torch::Tensor& std, double gamma, double b, double beta);
 
@@ -36,6 +38,7 @@ class AcerNAgent final : public Agent {
  private:
   AcerCore core_;
   int n_;
+  WhiteWindowScratch scratch_;
 };
 
 }  // namespace finerl::acer

@@ -30,14 +30,6 @@ struct AceracParams {
 Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                      const torch::Tensor& std, const AceracParams& p);
 
-// The two networks on the flat-buffer engine: shapes and parameter memory (nn/dense_mlp.hpp).
-struct DenseNets {
-  const nn::DenseMlp& actor;
-  const float* actor_params;
-  const nn::DenseMlp& critic;  // input [s, u]
-  const float* critic_params;
-};
-
 // Buffers of acerac_gradients, sized on first use at a batch shape and reused without allocating.
 struct AceracScratch {
   nn::DenseTape actor, actor_prev, critic_prev, critic_last;

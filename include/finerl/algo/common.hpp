@@ -93,6 +93,54 @@ struct WindowTensors {
 };
 WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int beh_dim);
 
+// ---- updates on the flat-buffer engine (nn/dense_mlp.hpp) ----------------------------------------------------
+
+// Grows a scratch buffer to at least n elements (sized on first use, then reused without allocating).
+template <class T>
+void grow_scratch(std::vector<T>& v, size_t n) {
+  if (v.size() < n) v.resize(n);
+}
+
+// An agent's two networks on the engine: shapes and parameter memory.
+struct DenseNets {
+  const nn::DenseMlp& actor;
+  const float* actor_params;
+  const nn::DenseMlp& critic;  // input [s] (a V critic) or [s, u] (ACERAC's W)
+  const float* critic_params;
+};
+
+// The agents with white Gaussian behaviour and a V(s) critic whose gradient is taken at the window's first state
+// only (ACER-n, SusACER): d = (1/n) sum_m A^m psi_b(IS^m) from the whole window without gradient, then
+//   actor: -ln N(a_0; A(s_0), std^2) d + L(s_0),  critic: -V(s_0) d   (mean over the batch).
+// Their update on the engine in three calls: white_window_forward (A and V over the window; ln pi_a of every
+// step), the agent's per-step log-ratio into log_ratio, white_window_gradients. Buffers sized on first use.
+struct WhiteWindowScratch {
+  nn::DenseTape actor_all, critic_all, actor0, critic0;
+  std::vector<float> states;         // [B, n, obs]  s_0..s_{n-1} of each window, contiguous
+  std::vector<float> s0;             // [B, obs]
+  std::vector<double> logpa;         // [B, n]  ln N(a_k; A(s_k), std^2)
+  std::vector<double> log_ratio;     // [B, n]  the agent's per-step log-ratio (masked by the gradients call)
+  std::vector<double> d, rho;        // [B]  d, rho^n
+  std::vector<float> d_mean0, d_v0;  // [B, act], [B]
+  const float* mean = nullptr;       // [B, n, act]  A(s_k) (valid until the next forward)
+  const float* value = nullptr;      // [B, n + 1]   V(s_k)
+};
+
+struct WhiteWindowParams {
+  double std;  // the Gaussian's std (every action dim)
+  double gamma, b, beta;
+  double log_weight = 0.0;  // log of an extra factor of every IS^m (SusACER's compat K/N)
+};
+
+// A(s_k) for k < n and V(s_k) for k <= n of every window; ln pi_a into s.logpa.
+void white_window_forward(const WindowBatch& w, const DenseNets& nets, double std, WhiteWindowScratch& s);
+// IS^m = exp(sum_{k<m} mask_k log_ratio_k + log_weight), rho^m = psi_b(IS^m), the n-step advantages A^m
+// (n_step_advantages' rule), d, and the gradients of the two losses above into actor_grad and critic_grad
+// (overwritten). Returns the losses' values, rho^n and d statistics and the bound penalty.
+LossStats white_window_gradients(const WindowBatch& w, const DenseNets& nets, const WhiteWindowParams& p,
+                                 WhiteWindowScratch& s, std::span<float> actor_grad,
+                                 std::span<float> critic_grad);
+
 // ---- config ------------------------------------------------------------------------------------------------
 
 // Keys "<section>.<name>" every ACER-family agent reads. from() returns the values for the env's time divisor d
@@ -167,6 +215,8 @@ struct AcerCore {
   // One optimiser step for each network from the gradients already in the flat buffers (an update written on
   // the engine fills them by hand).
   void step_flat();
+  // The networks as the engine sees them (the same memory).
+  DenseNets dense_nets() const { return {actor_net, actor_params.data(), critic_net, critic_params.data()}; }
   // Flat views of the gradient buffers, for the updates written on the engine.
   std::span<float> actor_grad_span();
   std::span<float> critic_grad_span();

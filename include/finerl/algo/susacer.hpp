@@ -30,9 +30,13 @@ struct SusacerParams {
   double log_weight;  // log of the extra IS factor (compat K/N), 0 by default
 };
 
-// std: the CURRENT behaviour std [act] (sigma / sqrt(E_now)).
+// std: the CURRENT behaviour std [act] (sigma / sqrt(E_now)). In LibTorch: the reference of susacer_gradients.
 Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                       const torch::Tensor& std, const SusacerParams& p);
+// The gradients of susacer_losses on the engine (white_window_forward / white_window_gradients, common.hpp),
+// into actor_grad and critic_grad (overwritten); std the current behaviour std (every dim).
+LossStats susacer_gradients(const WindowBatch& w, const DenseNets& nets, double std, const SusacerParams& p,
+                            WhiteWindowScratch& s, std::span<float> actor_grad, std::span<float> critic_grad);
 
 class SusacerAgent final : public Agent {
  public:
@@ -61,6 +65,7 @@ class SusacerAgent final : public Agent {
   std::vector<float> last_action_;
   bool last_flagged_ = true;
   int64_t decisions_ = 0;  // decision steps pushed (for the compat K/N factor)
+  WhiteWindowScratch scratch_;
 };
 
 }  // namespace finerl::acer

@@ -4,6 +4,8 @@
 //   IS^m  = prod_{k<m} pi(a_k|s_k) / pi_old_k,   rho^m = psi_b(IS^m) = b tanh(IS^m / b)  (soft truncation)
 //   beyond a cut window (m > L) A^m and rho^m repeat their m = L values
 //   d     = (1/n) sum_m A^m rho^m;  actor: -ln pi(a_0|s_0) d + L(s_0);  critic: -V(s_0) d
+// acer_n_losses writes them in LibTorch; the update computes the same on the flat-buffer engine
+// (white_window_forward / white_window_gradients in common.cpp, gradients by hand, tested against autograd).
 #include "finerl/algo/acer_n.hpp"
 
 #include <cmath>
@@ -58,9 +60,15 @@ UpdateStats AcerNAgent::update() {
   UpdateStats s;
   auto& c = core_;
   if (!c.replay->can_sample()) return s;
-  const auto w = c.sample_windows(n_);
-  const auto l = acer_n_losses(w, *c.actor, *c.critic, c.std_t, c.cfg.gamma, c.cfg.b, c.cfg.beta);
-  c.step(l.actor, l.critic);
+  // acer_n_losses on the engine: the per-step log-ratio ln pi(a_k|s_k) - ln pi_old(a_k|s_k).
+  const auto& w = c.sample_window_batch(n_);
+  const auto nets = c.dense_nets();
+  white_window_forward(w, nets, c.cfg.std, scratch_);
+  for (size_t r = 0; r < static_cast<size_t>(w.batch) * static_cast<size_t>(w.max_len); ++r)
+    scratch_.log_ratio[r] = scratch_.logpa[r] - w.behaviour[r];
+  const auto l = white_window_gradients(w, nets, {c.cfg.std, c.cfg.gamma, c.cfg.b, c.cfg.beta}, scratch_,
+                                        c.actor_grad_span(), c.critic_grad_span());
+  c.step_flat();
   c.finish_stats(s, l);
   return s;
 }

@@ -98,10 +98,6 @@ Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
 }
 
 namespace {
-template <class T>
-void grow(std::vector<T>& v, size_t n) {
-  if (v.size() < n) v.resize(n);
-}
 constexpr double kLn2Pi = 1.8378770664093453;
 }  // namespace
 
@@ -119,18 +115,18 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
   const int O = net.actor.in(), D = net.actor.out(), C = O + D;
   const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n), Dz = static_cast<size_t>(D),
              Oz = static_cast<size_t>(O), Cz = static_cast<size_t>(C);
-  grow(s.x_prev, Bz * Dz);
-  grow(s.in_prev, Bz * Cz);
-  grow(s.in_last, Bz * Cz);
-  grow(s.e_over_sd, Bz * nz * Dz);
-  grow(s.d_actor, Bz * (nz + 1) * Dz);
-  grow(s.d_w_prev, Bz);
-  grow(s.d_w_last, Bz);
-  grow(s.d_in_last, Bz * Cz);
-  grow(s.rho, Bz);
-  grow(s.dr, Bz);
-  grow(s.boot, Bz);
-  grow(s.logp_now, Bz);
+  grow_scratch(s.x_prev, Bz * Dz);
+  grow_scratch(s.in_prev, Bz * Cz);
+  grow_scratch(s.in_last, Bz * Cz);
+  grow_scratch(s.e_over_sd, Bz * nz * Dz);
+  grow_scratch(s.d_actor, Bz * (nz + 1) * Dz);
+  grow_scratch(s.d_w_prev, Bz);
+  grow_scratch(s.d_w_last, Bz);
+  grow_scratch(s.d_in_last, Bz * Cz);
+  grow_scratch(s.rho, Bz);
+  grow_scratch(s.dr, Bz);
+  grow_scratch(s.boot, Bz);
+  grow_scratch(s.logp_now, Bz);
   const double c = std::sqrt(1.0 - p.alpha * p.alpha);
   const double g = 1.0 / B;
   double log_sd = 0.0;  // sum_i ln std_i

@@ -88,6 +88,113 @@ WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int
   return t;
 }
 
+// ---- updates on the flat-buffer engine
+
+void white_window_forward(const WindowBatch& w, const DenseNets& net, double std, WhiteWindowScratch& s) {
+  const int B = w.batch, n = w.max_len;
+  const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n);
+  const auto O = static_cast<size_t>(net.actor.in()), D = static_cast<size_t>(net.actor.out());
+  grow_scratch(s.states, Bz * nz * O);
+  grow_scratch(s.logpa, Bz * nz);
+  grow_scratch(s.log_ratio, Bz * nz);
+  for (size_t b = 0; b < Bz; ++b)  // s_0..s_{n-1} (the actor needs no s_n)
+    std::copy_n(&w.obs[b * (nz + 1) * O], nz * O, &s.states[b * nz * O]);
+  s.mean = net.actor.forward(net.actor_params, s.states.data(), B * n, s.actor_all);
+  s.value = net.critic.forward(net.critic_params, w.obs.data(), B * (n + 1), s.critic_all);
+  const double norm = -static_cast<double>(D) * (std::log(std) + 0.5 * kLog2Pi);
+  for (size_t r = 0; r < Bz * nz; ++r) {
+    double q = 0.0;
+    for (size_t i = 0; i < D; ++i) {
+      const double z = (w.action[r * D + i] - s.mean[r * D + i]) / std;
+      q += z * z;
+    }
+    s.logpa[r] = -0.5 * q + norm;
+  }
+}
+
+LossStats white_window_gradients(const WindowBatch& w, const DenseNets& net, const WhiteWindowParams& p,
+                                 WhiteWindowScratch& s, std::span<float> actor_grad,
+                                 std::span<float> critic_grad) {
+  const int B = w.batch, n = w.max_len;
+  const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n);
+  const auto O = static_cast<size_t>(net.actor.in()), D = static_cast<size_t>(net.actor.out());
+  grow_scratch(s.d, Bz);
+  grow_scratch(s.rho, Bz);
+  grow_scratch(s.s0, Bz * O);
+  grow_scratch(s.d_mean0, Bz * D);
+  grow_scratch(s.d_v0, Bz);
+  const double g = 1.0 / B;
+  LossStats out;
+  out.rho_max = -1.0;
+  // d = (1/n) sum_m A^m rho^m (no gradient).
+  for (size_t b = 0; b < Bz; ++b) {
+    const int L = w.length[b];
+    const float* r = &w.reward[b * nz];
+    const float* m = &w.mask[b * nz];
+    const float* V = s.value + b * (nz + 1);
+    const double boot_end = 1.0 - w.terminal[b];  // no bootstrap through a true terminal at m = L
+    double log_is = p.log_weight, R = 0.0, gk = 1.0, sum = 0.0, rho = 0.0;
+    double R_at_L = 0.0, rho_at_L = 0.0;
+    for (int k = 0; k < n; ++k) {  // step k moves m = k + 1
+      log_is += m[k] * s.log_ratio[b * nz + static_cast<size_t>(k)];
+      R += gk * r[k] * m[k];
+      gk *= p.gamma;
+      const int mm = k + 1;
+      if (mm <= L) {
+        rho = p.b * std::tanh(std::exp(std::clamp(log_is, -kLogRatioClamp, kLogRatioClamp)) / p.b);
+        const double adv = R + gk * (mm == L ? boot_end : 1.0) * V[mm] - V[0];
+        sum += adv * rho;
+        if (mm == L) R_at_L = adv, rho_at_L = rho;
+      } else {
+        sum += R_at_L * rho_at_L;  // beyond a cut window A^m and rho^m repeat their m = L values
+      }
+    }
+    s.d[b] = sum / n;
+    s.rho[b] = n > L ? rho_at_L : rho;
+    out.rho_mean += s.rho[b];
+    out.rho_max = std::max(out.rho_max, s.rho[b]);
+    out.d_mean += s.d[b];
+    out.d_abs += std::abs(s.d[b]);
+    std::copy_n(&w.obs[b * (nz + 1) * O], O, &s.s0[b * O]);
+  }
+  // The losses at s_0, with gradient.
+  const float* A0 = net.actor.forward(net.actor_params, s.s0.data(), B, s.actor0);
+  const float* V0 = net.critic.forward(net.critic_params, s.s0.data(), B, s.critic0);
+  const double var = p.std * p.std;
+  const double norm = -static_cast<double>(D) * (std::log(p.std) + 0.5 * kLog2Pi);
+  double penalty_sum = 0.0;
+  for (size_t b = 0; b < Bz; ++b) {
+    const float* a0 = &w.action[b * nz * D];
+    double q = 0.0, penalty = 0.0;
+    for (size_t i = 0; i < D; ++i) {
+      const double x = A0[b * D + i], e = a0[i] - x, over = std::abs(x) - 1.0;
+      q += e * e / var;
+      double dm = -s.d[b] * e / var;  // d(-ln N d)/dA = -d (a - A) / std^2
+      if (over > 0.0) {
+        penalty += p.beta * over * over;
+        dm += 2.0 * p.beta * over * (x > 0 ? 1.0 : -1.0);
+      }
+      s.d_mean0[b * D + i] = static_cast<float>(g * dm);
+    }
+    const double logp0 = -0.5 * q + norm;
+    out.actor_loss += -logp0 * s.d[b] + penalty;
+    out.critic_loss += -V0[b] * s.d[b];
+    penalty_sum += penalty;
+    s.d_v0[b] = static_cast<float>(-g * s.d[b]);
+  }
+  out.actor_loss *= g;
+  out.critic_loss *= g;
+  out.rho_mean *= g;
+  out.d_mean *= g;
+  out.d_abs *= g;
+  out.bound_penalty = penalty_sum * g;
+  std::fill(actor_grad.begin(), actor_grad.end(), 0.0f);
+  std::fill(critic_grad.begin(), critic_grad.end(), 0.0f);
+  net.actor.backward(net.actor_params, s.actor0, s.d_mean0.data(), actor_grad.data(), nullptr);
+  net.critic.backward(net.critic_params, s.critic0, s.d_v0.data(), critic_grad.data(), nullptr);
+  return out;
+}
+
 // ---- config
 
 CommonConfig CommonConfig::from(const Config& c, const std::string& s, const CommonConfig& d,

@@ -9,6 +9,8 @@
 //                             chosen: (p/p_k) pi_a(a_k)/pi_a,old(a_k); forced: pi_a(a_k)/pi_a,old(a_k)
 //   IS^m = prod_{k<m} ratio_k, rho^m = psi_b(IS^m), A^m as eq. 9, d = (1/n) sum_m A^m rho^m         (Alg. 1)
 //   actor ascent grad ln pi_a(a_tau|s_tau) d - grad L(s_tau);  critic ascent grad V(s_tau) d.
+// susacer_losses writes them in LibTorch; the update runs susacer_gradients, the same on the flat-buffer engine
+// (gradients by hand, tested against autograd on susacer_losses).
 #include "finerl/algo/susacer.hpp"
 
 #include <cmath>
@@ -68,6 +70,28 @@ Losses susacer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& c
   return out;
 }
 
+LossStats susacer_gradients(const WindowBatch& w, const DenseNets& nets, double std, const SusacerParams& p,
+                            WhiteWindowScratch& s, std::span<float> actor_grad,
+                            std::span<float> critic_grad) {
+  white_window_forward(w, nets, std, s);
+  // susacer_losses' per-step log-ratios (eq. 3/4), from ln pi_a of the current actor and std.
+  const double log_keep = std::log(std::max(1.0 - p.p, 1e-30)), log_p = std::log(p.p);
+  const auto n = static_cast<size_t>(w.max_len);
+  for (size_t r = 0; r < static_cast<size_t>(w.batch) * n; ++r) {
+    const float* beh = &w.behaviour[r * kSusBehaviourDim];
+    if (r % n == 0) {  // the trajectory's first step: a decision step, the plain pi_a ratio
+      s.log_ratio[r] = s.logpa[r] - beh[kLogPiA];
+      continue;
+    }
+    const float kind = beh[kKind];
+    const bool sustained = kind > 0.5f && kind < 1.5f, chosen = kind < 0.5f;
+    const double now = sustained ? log_keep : s.logpa[r] + (chosen ? log_p : 0.0);
+    s.log_ratio[r] = now - beh[kLogPiEnv];
+  }
+  return white_window_gradients(w, nets, {std, p.gamma, p.b, p.beta, p.log_weight}, s, actor_grad,
+                                critic_grad);
+}
+
 SusacerAgent::SusacerAgent(const AgentContext& ctx, const SusacerConfig& cfg)
     : core_(ctx, "susacer", cfg.common, 0, kSusBehaviourDim),
       n_(static_cast<int>(cfg.n)),
@@ -122,16 +146,16 @@ UpdateStats SusacerAgent::update() {
   UpdateStats s;
   auto& c = core_;
   if (!c.replay->can_sample()) return s;
-  const auto w = c.sample_windows(n_, /*flagged_starts=*/true);  // starts at decisions (T_a)
+  const auto& w = c.sample_window_batch(n_, /*flagged_starts=*/true);  // starts at decisions (T_a)
   const double e_now = expected_duration();
-  const auto std_now = torch::full({c.act_dim}, behaviour_std(), torch::kFloat32);
   SusacerParams p{
       .gamma = c.cfg.gamma, .b = c.cfg.b, .beta = c.cfg.beta, .p = 1.0 / e_now, .log_weight = 0.0};
   // Compat: K/N, approximated by the share of decision steps among all steps pushed so far.
   if (decision_fraction_ && c.env_steps > 0)
     p.log_weight = std::log(static_cast<double>(decisions_) / static_cast<double>(c.env_steps));
-  const auto l = susacer_losses(w, *c.actor, *c.critic, std_now, p);
-  c.step(l.actor, l.critic);
+  const auto l = susacer_gradients(w, c.dense_nets(), behaviour_std(), p, scratch_, c.actor_grad_span(),
+                                   c.critic_grad_span());
+  c.step_flat();
   c.finish_stats(s, l);
   s.add("expected_duration", e_now);
   return s;
