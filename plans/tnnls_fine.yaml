@@ -22,6 +22,11 @@ overrides:
   # 1e6-step cells: a checkpoint (with the replay buffer) every 1e5 env steps, not 50 of them.
   - when: {d: 10}
     set: {train.checkpoint_every: 100000}
+  # The mujoco variant: the <algo>/mujoco presets' two changes (velocities x 0.1 below, rewards x 0.1 here).
+  - when: {variant: mujoco, algo: acerac}
+    set: {acerac.reward_scale: 0.1}
+  - when: {variant: mujoco, algo: acer}
+    set: {acer.reward_scale: 0.1}
 variants:
   - {name: tnnls, set: {}}
   - {name: mujoco, set: {env.velocity_scale: 0.1}}

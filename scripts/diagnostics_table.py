@@ -22,6 +22,7 @@ COLUMNS = [  # (metrics.csv column, header, show "mean / last")
     ("action_oob", "action_oob", False),
     ("rho_mean", "rho_mean", False),
     ("d_abs", "d_abs", False),
+    ("bound_penalty", "bound_penalty", False),  # logged since 2026-12-15 (ACERAC): "–" in older runs
 ]
 
 

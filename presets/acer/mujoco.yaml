@@ -1,11 +1,14 @@
 name: mujoco
 algo: acer
-description: "acer on the MuJoCo tasks: the acer/tnnls settings with the observation's velocities x 0.1 (env.velocity_scale, PyBullet's joint-speed scale)"
-# Made for MuJoCo (docs/results-acer.md, "Diagnosis"): the papers tuned acer on PyBullet, whose observations
-# are pre-scaled to about [-1, 1]; MuJoCo's raw velocities (+-10 and more) saturate the first tanh layer of the
-# papers' normc-initialised networks. Everything else is the paper preset, scaled with d by the same rules.
+description: "acer on the MuJoCo tasks: the acer/tnnls settings with the observation's velocities x 0.1 (env.velocity_scale) and rewards x 0.1 in the losses (acer.reward_scale)"
+# Made for MuJoCo (docs/results-acer.md, "Diagnosis" and "MuJoCo presets"): the two changes chosen for acerac on
+# HalfCheetah and Hopper, applied unchanged. The papers tuned acer on PyBullet, whose observations are pre-scaled
+# to about [-1, 1] and whose rewards are smaller; MuJoCo's raw velocities (+-10 and more) saturate the first tanh
+# layer of the papers' normc-initialised networks. Everything else is the paper preset, scaled with d by the same
+# rules (the reward scale is not scaled: the env divides rewards by d itself).
 set:
   env.velocity_scale: 0.1
+  acer.reward_scale: 0.1
   acer.lambda: 0.9
   acer.std: 0.3
   acer.b: 2

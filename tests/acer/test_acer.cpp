@@ -561,10 +561,16 @@ TEST(Presets, ListedAndResolvedPerEnvAndDivisor) {
   for (const auto& p : all)
     for (const auto& e : acer_family_agents()) ours += p.algo == e.name;
   EXPECT_EQ(ours, 24u);  // 15 from the papers + 5 Pendulum + 4 MuJoCo presets
-  // A MuJoCo preset is its paper preset plus the velocity scale.
+  // A MuJoCo preset is its paper preset plus the velocity scale and the reward scale.
   const auto mj = preset_config("acerac/mujoco", "Walker2d", 1),
              paper = preset_config("acerac/tnnls", "Walker2d", 1);
   EXPECT_DOUBLE_EQ(mj.get_double("env.velocity_scale", 1.0), 0.1);
+  EXPECT_DOUBLE_EQ(mj.get_double("acerac.reward_scale", 1.0), 0.1);
+  for (const char* p : {"acer/mujoco", "acer-n/mujoco", "susacer/mujoco"}) {
+    const std::string algo = std::string(p).substr(0, std::string(p).find('/'));
+    EXPECT_DOUBLE_EQ(preset_config(p, "Hopper", 3).get_double(algo + ".reward_scale", 1.0), 0.1) << p;
+    EXPECT_DOUBLE_EQ(preset_config(p, "Hopper", 3).get_double("env.velocity_scale", 1.0), 0.1) << p;
+  }
   for (const char* k : {"acerac.actor_lr", "acerac.critic_lr", "acerac.std", "acerac.n", "acerac.alpha"})
     EXPECT_DOUBLE_EQ(mj.get_double(k, -1), paper.get_double(k, -2)) << k;
   const auto hc3 = preset_config("acer/tnnls", "HalfCheetah-v4", 3);
