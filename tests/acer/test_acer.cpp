@@ -1005,10 +1005,12 @@ struct GradientCase {
   bool compat_length, compat_shift;
 };
 
-// Random trajectories of 5-dim observations and 3-dim actions: behaviour = the current actor's mean plus a
-// small offset (a slightly older policy), action = behaviour + N(0, 0.4^2) noise, so the ratios are of order 1;
-// terminals and truncations every ~8 steps make the windows mix full, cut, terminal and episode-start ones.
-void push_random_steps(AcerCore& core, int steps, uint64_t seed) {
+// Random trajectories of 5-dim observations with terminals and truncations every ~8 steps, so that windows mix
+// full, cut, terminal and episode-start ones. At each step `behave(mean, action, rng)` gets the current actor's
+// mean A(s_t), writes the action and fills core.behaviour, the behaviour data of a slightly older policy (ratios
+// of order 1, so every term of the gradients is exercised).
+using Behave = std::function<void(const std::vector<float>&, std::vector<float>&, Rng&)>;
+void push_trajectories(AcerCore& core, int steps, uint64_t seed, const Behave& behave) {
   Rng rng(seed);
   const auto od = static_cast<size_t>(core.obs_dim), ad = static_cast<size_t>(core.act_dim);
   std::vector<float> obs(od), next(od), action(ad), mean(ad);
@@ -1018,10 +1020,7 @@ void push_random_steps(AcerCore& core, int steps, uint64_t seed) {
   draw(obs, 2.0);
   for (int t = 0; t < steps; ++t) {
     core.actor_mean(obs, mean);
-    for (size_t i = 0; i < ad; ++i) {
-      core.behaviour[i] = mean[i] + static_cast<float>(0.05 * rng.normal());
-      action[i] = core.behaviour[i] + static_cast<float>(0.4 * rng.normal());
-    }
+    behave(mean, action, rng);
     draw(next, 2.0);
     const bool terminated = rng.bernoulli(0.06), truncated = !terminated && rng.bernoulli(0.06);
     core.push(Transition{obs, action, rng.normal(), terminated, terminated || truncated, next});
@@ -1030,6 +1029,35 @@ void push_random_steps(AcerCore& core, int steps, uint64_t seed) {
     else
       obs = next;
   }
+}
+
+// ACERAC's behaviour data: the older policy's mean (A(s_t) plus a small offset); action = that + N(0, 0.4^2).
+void push_random_steps(AcerCore& core, int steps, uint64_t seed) {
+  push_trajectories(core, steps, seed,
+                    [&core](const std::vector<float>& mean, std::vector<float>& action, Rng& rng) {
+                      for (size_t i = 0; i < mean.size(); ++i) {
+                        core.behaviour[i] = mean[i] + static_cast<float>(0.05 * rng.normal());
+                        action[i] = core.behaviour[i] + static_cast<float>(0.4 * rng.normal());
+                      }
+                    });
+}
+
+// d loss / d params by autograd, flattened in the networks' parameter order (the engine's layout).
+torch::Tensor flat_grad(const torch::Tensor& loss, const std::vector<torch::Tensor>& params) {
+  std::vector<torch::Tensor> v;
+  for (const auto& t : torch::autograd::grad({loss}, params, {}, true)) v.push_back(t.reshape(-1));
+  return torch::cat(v);
+}
+
+void expect_same_gradient(const torch::Tensor& ref, const std::vector<float>& mine, const char* what) {
+  ASSERT_EQ(ref.numel(), static_cast<int64_t>(mine.size())) << what;
+  const double scale = ref.abs().max().item<double>();
+  EXPECT_GT(scale, 1e-6) << what;
+  double worst = 0.0;
+  for (size_t i = 0; i < mine.size(); ++i)
+    worst = std::max(worst, std::abs(ref[static_cast<int64_t>(i)].item<double>() - mine[i]));
+  EXPECT_LT(worst / scale, 2e-5) << what << ": worst |difference| " << worst << " of max |gradient| "
+                                 << scale;
 }
 }  // namespace
 
@@ -1083,30 +1111,8 @@ TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
 
     // LibTorch autograd on the reference losses, over the same memory.
     const auto l = acerac_losses(window_tensors(w, 5, 3, 3), *core.actor, *core.critic, core.std_t, p);
-    const auto ref_a = torch::cat([&] {
-      std::vector<torch::Tensor> v;
-      for (const auto& t : torch::autograd::grad({l.actor}, core.actor->parameters(), {}, true))
-        v.push_back(t.reshape(-1));
-      return v;
-    }());
-    const auto ref_c = torch::cat([&] {
-      std::vector<torch::Tensor> v;
-      for (const auto& t : torch::autograd::grad({l.critic}, core.critic->parameters()))
-        v.push_back(t.reshape(-1));
-      return v;
-    }());
-    auto compare = [](const torch::Tensor& ref, const std::vector<float>& mine, const char* what) {
-      ASSERT_EQ(ref.numel(), static_cast<int64_t>(mine.size())) << what;
-      const double scale = ref.abs().max().item<double>();
-      EXPECT_GT(scale, 1e-6) << what;
-      double worst = 0.0;
-      for (size_t i = 0; i < mine.size(); ++i)
-        worst = std::max(worst, std::abs(ref[static_cast<int64_t>(i)].item<double>() - mine[i]));
-      EXPECT_LT(worst / scale, 2e-5) << what << ": worst |difference| " << worst << " of max |gradient| "
-                                     << scale;
-    };
-    compare(ref_a, ga, "actor gradient");
-    compare(ref_c, gcr, "critic gradient");
+    expect_same_gradient(flat_grad(l.actor, core.actor->parameters()), ga, "actor gradient");
+    expect_same_gradient(flat_grad(l.critic, core.critic->parameters()), gcr, "critic gradient");
     const double tol = 1e-4;
     EXPECT_NEAR(got.actor_loss, l.actor.item<double>(), tol * (1 + std::abs(got.actor_loss)));
     EXPECT_NEAR(got.critic_loss, l.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
@@ -1137,56 +1143,25 @@ namespace {
 // ACER-n stores ln pi_old(a_t); SusACER ln pi_env, ln pi_a and the step kind (chosen, sustained, forced) of a
 // policy whose decision probability was p_old.
 void push_white_steps(AcerCore& core, int steps, uint64_t seed, bool susacer, double std, double p_old) {
-  Rng rng(seed);
-  const auto od = static_cast<size_t>(core.obs_dim), ad = static_cast<size_t>(core.act_dim);
-  std::vector<float> obs(od), next(od), action(ad), mean(ad);
-  auto draw = [&rng](std::vector<float>& v, double scale) {
-    for (auto& x : v) x = static_cast<float>(scale * rng.normal());
-  };
-  draw(obs, 2.0);
-  for (int t = 0; t < steps; ++t) {
-    core.actor_mean(obs, mean);
-    double logp_old = 0.0;
-    for (size_t i = 0; i < ad; ++i) {
-      const double m_old = mean[i] + 0.05 * rng.normal();
-      action[i] = static_cast<float>(m_old + std * rng.normal());
-      logp_old += ln_normal(action[i], m_old, std);
-    }
-    if (!susacer) {
-      core.behaviour[0] = static_cast<float>(logp_old);
-    } else {
-      const int kind = static_cast<int>(rng.below(3));  // 0 chosen, 1 sustained, 2 forced
-      core.behaviour[kLogPiA] = static_cast<float>(logp_old);
-      core.behaviour[kLogPiEnv] = static_cast<float>(kind == 1   ? std::log(1.0 - p_old)
-                                                     : kind == 0 ? std::log(p_old) + logp_old
-                                                                 : logp_old);
-      core.behaviour[kKind] = static_cast<float>(kind);
-    }
-    draw(next, 2.0);
-    const bool terminated = rng.bernoulli(0.06), truncated = !terminated && rng.bernoulli(0.06);
-    core.push(Transition{obs, action, rng.normal(), terminated, terminated || truncated, next});
-    if (terminated || truncated)
-      draw(obs, 2.0);
-    else
-      obs = next;
-  }
-}
-
-torch::Tensor flat_grad(const torch::Tensor& loss, const std::vector<torch::Tensor>& params) {
-  std::vector<torch::Tensor> v;
-  for (const auto& t : torch::autograd::grad({loss}, params, {}, true)) v.push_back(t.reshape(-1));
-  return torch::cat(v);
-}
-
-void expect_same_gradient(const torch::Tensor& ref, const std::vector<float>& mine, const char* what) {
-  ASSERT_EQ(ref.numel(), static_cast<int64_t>(mine.size())) << what;
-  const double scale = ref.abs().max().item<double>();
-  EXPECT_GT(scale, 1e-6) << what;
-  double worst = 0.0;
-  for (size_t i = 0; i < mine.size(); ++i)
-    worst = std::max(worst, std::abs(ref[static_cast<int64_t>(i)].item<double>() - mine[i]));
-  EXPECT_LT(worst / scale, 2e-5) << what << ": worst |difference| " << worst << " of max |gradient| "
-                                 << scale;
+  push_trajectories(core, steps, seed,
+                    [&](const std::vector<float>& mean, std::vector<float>& action, Rng& rng) {
+                      double logp_old = 0.0;
+                      for (size_t i = 0; i < mean.size(); ++i) {
+                        const double m_old = mean[i] + 0.05 * rng.normal();
+                        action[i] = static_cast<float>(m_old + std * rng.normal());
+                        logp_old += ln_normal(action[i], m_old, std);
+                      }
+                      if (!susacer) {
+                        core.behaviour[0] = static_cast<float>(logp_old);
+                        return;
+                      }
+                      const int kind = static_cast<int>(rng.below(3));  // 0 chosen, 1 sustained, 2 forced
+                      core.behaviour[kLogPiA] = static_cast<float>(logp_old);
+                      core.behaviour[kLogPiEnv] = static_cast<float>(kind == 1   ? std::log(1.0 - p_old)
+                                                                     : kind == 0 ? std::log(p_old) + logp_old
+                                                                                 : logp_old);
+                      core.behaviour[kKind] = static_cast<float>(kind);
+                    });
 }
 }  // namespace
 

@@ -68,6 +68,8 @@ struct LossStats {
   double d_mean = 0, d_abs = 0;      // mean of d and of |d|
   // The actor loss's bound-penalty term (its mean over the batch), for agents that report it; < 0: not reported.
   double bound_penalty = -1.0;
+  // Turns per-row sums (accumulated in every field but rho_max) into batch means.
+  void sums_to_means(int batch);
 };
 
 // What each agent's loss function returns.

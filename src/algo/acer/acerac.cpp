@@ -97,10 +97,6 @@ Losses acerac_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
   return out;
 }
 
-namespace {
-constexpr double kLn2Pi = 1.8378770664093453;
-}  // namespace
-
 // acerac_losses differentiated by hand. Per window b (L = length, m_k = mask, D action dims, g = 1/B):
 //   e_k = (xi_k - alpha xi_{k-1}) / sd_k with xi_k = a_k - A_k (xi_{-1} = X_{j-1}, detached), so
 //   d ln pi / dA_k = m_k e_k / sd_k - alpha m_{k+1} e_{k+1} / sd_{k+1}   (A_k enters terms k and k + 1)
@@ -167,7 +163,7 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
         q_old += e_old * e_old;
         ez[kz * Dz + i] = static_cast<float>(m[kz] * e / sd);
       }
-      const double norm = -D * std::log(sd_factor) - log_sd - 0.5 * D * kLn2Pi;
+      const double norm = -D * std::log(sd_factor) - log_sd - 0.5 * D * nn::kLog2Pi;
       logp_now += m[kz] * (-0.5 * q_now + norm);
       logp_old += m[kz] * (-0.5 * q_old + norm);
     }
@@ -221,12 +217,8 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
     s.d_w_prev[bz] = static_cast<float>(-g * s.dr[bz]);
     s.d_w_last[bz] = static_cast<float>(-g * s.boot[bz] * rho[bz]);
   }
-  out.actor_loss *= g;
-  out.critic_loss *= g;
-  out.rho_mean *= g;
-  out.d_mean *= g;
-  out.d_abs *= g;
-  out.bound_penalty = penalty_sum * g;
+  out.bound_penalty = penalty_sum;
+  out.sums_to_means(B);
 
   // Critic (line 10): nu gets the critic loss's gradient only.
   std::fill(critic_grad.begin(), critic_grad.end(), 0.0f);

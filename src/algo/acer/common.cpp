@@ -90,6 +90,16 @@ WindowTensors window_tensors(const WindowBatch& w, int obs_dim, int act_dim, int
 
 // ---- updates on the flat-buffer engine
 
+void LossStats::sums_to_means(int batch) {
+  const double g = 1.0 / batch;
+  actor_loss *= g;
+  critic_loss *= g;
+  rho_mean *= g;
+  d_mean *= g;
+  d_abs *= g;
+  if (bound_penalty >= 0.0) bound_penalty *= g;
+}
+
 void white_window_forward(const WindowBatch& w, const DenseNets& net, double std, WhiteWindowScratch& s) {
   const int B = w.batch, n = w.max_len;
   const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n);
@@ -182,12 +192,8 @@ LossStats white_window_gradients(const WindowBatch& w, const DenseNets& net, con
     penalty_sum += penalty;
     s.d_v0[b] = static_cast<float>(-g * s.d[b]);
   }
-  out.actor_loss *= g;
-  out.critic_loss *= g;
-  out.rho_mean *= g;
-  out.d_mean *= g;
-  out.d_abs *= g;
-  out.bound_penalty = penalty_sum * g;
+  out.bound_penalty = penalty_sum;
+  out.sums_to_means(B);
   std::fill(actor_grad.begin(), actor_grad.end(), 0.0f);
   std::fill(critic_grad.begin(), critic_grad.end(), 0.0f);
   net.actor.backward(net.actor_params, s.actor0, s.d_mean0.data(), actor_grad.data(), nullptr);
