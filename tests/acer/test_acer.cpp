@@ -1136,11 +1136,11 @@ TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
   }
 }
 
-// ---- ACER-n's and SusACER's updates on the engine against LibTorch autograd on their losses
+// ---- ACER's, ACER-n's and SusACER's updates on the engine against LibTorch autograd on their losses
 
 namespace {
 // Random trajectories (as push_random_steps) with the behaviour data of a slightly older Gaussian policy:
-// ACER-n stores ln pi_old(a_t); SusACER ln pi_env, ln pi_a and the step kind (chosen, sustained, forced) of a
+// ACER and ACER-n store ln pi_old(a_t); SusACER ln pi_env, ln pi_a and the step kind (chosen, sustained, forced) of a
 // policy whose decision probability was p_old.
 void push_white_steps(AcerCore& core, int steps, uint64_t seed, bool susacer, double std, double p_old) {
   push_trajectories(core, steps, seed,
@@ -1165,18 +1165,18 @@ void push_white_steps(AcerCore& core, int steps, uint64_t seed, bool susacer, do
 }
 }  // namespace
 
-TEST(Gradients, AcerNAndSusacerEngineGradientsEqualAutogradOfTheLibTorchLosses) {
+TEST(Gradients, AcerAcerNAndSusacerEngineGradientsEqualAutogradOfTheLibTorchLosses) {
   const EnvSpec spec = box_spec(5, 3);
-  for (const bool susacer : {false, true})
+  for (const std::string name : {"acer-n", "susacer", "acer"})
     for (const int n : {1, 4, 7}) {
-      SCOPED_TRACE(std::string(susacer ? "susacer" : "acer-n") + ", n = " + std::to_string(n));
+      SCOPED_TRACE(name + ", n = " + std::to_string(n));
+      const bool susacer = name == "susacer", acer = name == "acer";
       CommonConfig cc;
       cc.batch_size = 64;
       cc.actor_hidden = {16, 8};
       cc.critic_hidden = {12, 6};
       cc.memory_size = 1000;
       cc.beta = 0.3;
-      const std::string name = susacer ? "susacer" : "acer-n";
       AcerCore core(AgentContext{spec, Config{}, 5}, name, cc, 0, susacer ? kSusBehaviourDim : 1);
       {
         torch::NoGradGuard g;  // some means outside [-1, 1]: the bound penalty's gradient is exercised
@@ -1184,14 +1184,30 @@ TEST(Gradients, AcerNAndSusacerEngineGradientsEqualAutogradOfTheLibTorchLosses) 
       }
       const double sd = 0.35;
       push_white_steps(core, 400, 13, susacer, sd, 0.5);
-      const auto& w = core.sample_window_batch(n, /*flagged_starts=*/false);
+      if (acer) {  // ACER's windows: a length per window (here 1..n), padded to the longest
+        std::vector<int32_t> lengths(static_cast<size_t>(cc.batch_size));
+        Rng lr(3);
+        for (auto& l : lengths) l = 1 + static_cast<int32_t>(lr.below(static_cast<uint64_t>(n)));
+        WindowRequest req;
+        req.batch = static_cast<int>(cc.batch_size);
+        req.max_len = n;
+        req.lengths = lengths;
+        core.replay->sample_windows(req, core.replay_rng, core.window);
+        core.transform_window();
+      } else {
+        core.sample_window_batch(n, /*flagged_starts=*/false);
+      }
+      const auto& w = core.window;
       WhiteWindowScratch scratch;
       std::vector<float> ga(core.actor_params.size(), 1.0f), gc(core.critic_params.size(), 1.0f);
       LossStats got;
       Losses ref;
       const auto sd_t = torch::full({3}, sd, torch::kFloat32);
       const auto wt = window_tensors(w, 5, 3, susacer ? kSusBehaviourDim : 1);
-      if (susacer) {
+      if (acer) {
+        got = acer_gradients(w, core.dense_nets(), sd, 0.95, 2.5, cc.beta, scratch, ga, gc);
+        ref = acer_losses(wt, *core.actor, *core.critic, sd_t, 0.95, 2.5, cc.beta);
+      } else if (susacer) {
         const SusacerParams p{.gamma = 0.95, .b = 2.5, .beta = cc.beta, .p = 0.4, .log_weight = -0.2};
         got = susacer_gradients(w, core.dense_nets(), sd, p, scratch, ga, gc);
         ref = susacer_losses(wt, *core.actor, *core.critic, sd_t, p);

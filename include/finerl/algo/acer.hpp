@@ -17,8 +17,14 @@ struct AcerConfig {
 };
 
 // The ACER losses of one window batch (lengths inside `w`). std: [act].
+// In LibTorch: the reference of acer_gradients.
 Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic, const torch::Tensor& std,
                    double gamma, double b, double beta);
+// The gradients of acer_losses on the engine (only the windows' real states through the networks; the first-state
+// losses of common.hpp), into actor_grad and critic_grad (overwritten).
+LossStats acer_gradients(const WindowBatch& w, const DenseNets& nets, double std, double gamma, double b,
+                         double beta, WhiteWindowScratch& s, std::span<float> actor_grad,
+                         std::span<float> critic_grad);
 
 class AcerAgent final : public Agent {
  public:
@@ -41,6 +47,7 @@ class AcerAgent final : public Agent {
   double lambda_;  // per-step lambda_d
   int max_len_;
   std::vector<int32_t> lengths_;
+  WhiteWindowScratch scratch_;
 };
 
 }  // namespace finerl::acer

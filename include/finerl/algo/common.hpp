@@ -119,6 +119,7 @@ struct DenseNets {
 struct WhiteWindowScratch {
   nn::DenseTape actor_all, critic_all, actor0, critic0;
   std::vector<float> states;         // [B, n, obs]  s_0..s_{n-1} of each window, contiguous
+  std::vector<float> value_states;   // ACER: s_0..s_L of every window, contiguous (the real states only)
   std::vector<float> s0;             // [B, obs]
   std::vector<double> logpa;         // [B, n]  ln N(a_k; A(s_k), std^2)
   std::vector<double> log_ratio;     // [B, n]  the agent's per-step log-ratio (masked by the gradients call)
@@ -142,6 +143,11 @@ void white_window_forward(const WindowBatch& w, const DenseNets& nets, double st
 LossStats white_window_gradients(const WindowBatch& w, const DenseNets& nets, const WhiteWindowParams& p,
                                  WhiteWindowScratch& s, std::span<float> actor_grad,
                                  std::span<float> critic_grad);
+// The second half of white_window_gradients, for any d already in s.d [B]: the two losses at s_0 and their
+// gradients (overwritten); sets out's losses, bound penalty and d statistics (not the ratios').
+void first_state_gradients(const WindowBatch& w, const DenseNets& nets, double std, double beta,
+                           WhiteWindowScratch& s, LossStats& out, std::span<float> actor_grad,
+                           std::span<float> critic_grad);
 
 // ---- config ------------------------------------------------------------------------------------------------
 

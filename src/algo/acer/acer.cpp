@@ -5,6 +5,8 @@
 //   c_k     = min(prod_{i<=k} pi(a_i|s_i) / pi_old_i, b)          hard-truncated cumulative ratio
 //   d       = sum_{k<L} gamma^k delta_k c_k
 //   actor: minimise -ln pi(a_0|s_0) d + L(s_0);  critic: minimise -V(s_0) d   (gradients at the first state)
+// acer_losses writes them in LibTorch; the update runs acer_gradients, the same on the flat-buffer engine
+// (gradients by hand, tested against autograd on acer_losses).
 #include "finerl/algo/acer.hpp"
 
 #include <cmath>
@@ -67,6 +69,65 @@ Losses acer_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& crit
   return out;
 }
 
+LossStats acer_gradients(const WindowBatch& w, const DenseNets& net, double std, double gamma, double b,
+                         double beta, WhiteWindowScratch& s, std::span<float> actor_grad,
+                         std::span<float> critic_grad) {
+  const int B = w.batch, n = w.max_len;
+  const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n);
+  const auto O = static_cast<size_t>(net.actor.in()), D = static_cast<size_t>(net.actor.out());
+  // Only the real states go through the networks (windows are padded to the longest of the batch).
+  size_t rows_a = 0, rows_v = 0;
+  for (size_t i = 0; i < Bz; ++i) {
+    rows_a += static_cast<size_t>(w.length[i]);
+    rows_v += static_cast<size_t>(w.length[i]) + 1;
+  }
+  grow_scratch(s.states, rows_a * O);
+  grow_scratch(s.value_states, rows_v * O);
+  grow_scratch(s.d, Bz);
+  for (size_t i = 0, ra = 0, rv = 0; i < Bz; ++i) {
+    const auto L = static_cast<size_t>(w.length[i]);
+    const float* row = &w.obs[i * (nz + 1) * O];
+    std::copy_n(row, L * O, &s.states[ra * O]);              // s_0..s_{L-1}
+    std::copy_n(row, (L + 1) * O, &s.value_states[rv * O]);  // s_0..s_L
+    ra += L;
+    rv += L + 1;
+  }
+  const float* A =
+      net.actor.forward(net.actor_params, s.states.data(), static_cast<int>(rows_a), s.actor_all);
+  const float* V =
+      net.critic.forward(net.critic_params, s.value_states.data(), static_cast<int>(rows_v), s.critic_all);
+  const double norm = -static_cast<double>(D) * (std::log(std) + 0.5 * nn::kLog2Pi);
+  LossStats out;
+  out.rho_max = -1.0;
+  double c_sum = 0.0;
+  for (size_t i = 0, ra = 0, rv = 0; i < Bz; ++i) {
+    const int L = w.length[i];
+    const float* Vi = V + rv;
+    double log_c = 0.0, d = 0.0, gk = 1.0;
+    for (int k = 0; k < L; ++k, ++ra) {
+      const size_t step = i * nz + static_cast<size_t>(k);
+      double q = 0.0;
+      for (size_t j = 0; j < D; ++j) {
+        const double z = (w.action[step * D + j] - A[ra * D + j]) / std;
+        q += z * z;
+      }
+      log_c += -0.5 * q + norm - w.behaviour[step];  // ln prod_{i<=k} pi / pi_old
+      const double c = std::min(std::exp(std::clamp(log_c, -kLogRatioClamp, kLogRatioClamp)), b);
+      const bool done = k == L - 1 && w.terminal[i] > 0.0f;
+      const double delta = w.reward[step] + gamma * (done ? 0.0 : Vi[k + 1]) - Vi[k];
+      d += gk * delta * c;
+      gk *= gamma;
+      c_sum += c;
+      out.rho_max = std::max(out.rho_max, c);
+    }
+    s.d[i] = d;
+    rv += static_cast<size_t>(L) + 1;
+  }
+  out.rho_mean = c_sum / static_cast<double>(rows_a);
+  first_state_gradients(w, net, std, beta, s, out, actor_grad, critic_grad);
+  return out;
+}
+
 AcerAgent::AcerAgent(const AgentContext& ctx, const AcerConfig& cfg)
     : core_(ctx, "acer", cfg.common, 0, 1), lambda_(cfg.lambda) {
   // Cap of the geometric length: P(L > cap) = lambda^(cap - 2) ~ e^-10 for the auto value.
@@ -94,11 +155,13 @@ UpdateStats AcerAgent::update() {
   req.lengths = lengths_;
   c.replay->sample_windows(req, c.replay_rng, c.window);
   c.transform_window();
-  const auto w = window_tensors(c.window, c.obs_dim, c.act_dim, 1);
-  const auto l = acer_losses(w, *c.actor, *c.critic, c.std_t, c.cfg.gamma, c.cfg.b, c.cfg.beta);
-  c.step(l.actor, l.critic);
+  const auto l = acer_gradients(c.window, c.dense_nets(), c.cfg.std, c.cfg.gamma, c.cfg.b, c.cfg.beta,
+                                scratch_, c.actor_grad_span(), c.critic_grad_span());
+  c.step_flat();
   c.finish_stats(s, l);
-  s.add("window_len", w.length.to(torch::kFloat64).mean().item<double>());
+  double len = 0.0;
+  for (const int32_t L : c.window.length) len += L;
+  s.add("window_len", len / static_cast<double>(c.window.length.size()));
   return s;
 }
 

@@ -127,13 +127,8 @@ LossStats white_window_gradients(const WindowBatch& w, const DenseNets& net, con
                                  std::span<float> critic_grad) {
   const int B = w.batch, n = w.max_len;
   const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n);
-  const auto O = static_cast<size_t>(net.actor.in()), D = static_cast<size_t>(net.actor.out());
   grow_scratch(s.d, Bz);
   grow_scratch(s.rho, Bz);
-  grow_scratch(s.s0, Bz * O);
-  grow_scratch(s.d_mean0, Bz * D);
-  grow_scratch(s.d_v0, Bz);
-  const double g = 1.0 / B;
   LossStats out;
   out.rho_max = -1.0;
   // d = (1/n) sum_m A^m rho^m (no gradient).
@@ -163,16 +158,27 @@ LossStats white_window_gradients(const WindowBatch& w, const DenseNets& net, con
     s.rho[b] = n > L ? rho_at_L : rho;
     out.rho_mean += s.rho[b];
     out.rho_max = std::max(out.rho_max, s.rho[b]);
-    out.d_mean += s.d[b];
-    out.d_abs += std::abs(s.d[b]);
-    std::copy_n(&w.obs[b * (nz + 1) * O], O, &s.s0[b * O]);
   }
-  // The losses at s_0, with gradient.
+  out.rho_mean /= B;
+  first_state_gradients(w, net, p.std, p.beta, s, out, actor_grad, critic_grad);
+  return out;
+}
+
+void first_state_gradients(const WindowBatch& w, const DenseNets& net, double std, double beta,
+                           WhiteWindowScratch& s, LossStats& out, std::span<float> actor_grad,
+                           std::span<float> critic_grad) {
+  const int B = w.batch, n = w.max_len;
+  const auto Bz = static_cast<size_t>(B), nz = static_cast<size_t>(n);
+  const auto O = static_cast<size_t>(net.actor.in()), D = static_cast<size_t>(net.actor.out());
+  grow_scratch(s.s0, Bz * O);
+  grow_scratch(s.d_mean0, Bz * D);
+  grow_scratch(s.d_v0, Bz);
+  for (size_t b = 0; b < Bz; ++b) std::copy_n(&w.obs[b * (nz + 1) * O], O, &s.s0[b * O]);
   const float* A0 = net.actor.forward(net.actor_params, s.s0.data(), B, s.actor0);
   const float* V0 = net.critic.forward(net.critic_params, s.s0.data(), B, s.critic0);
-  const double var = p.std * p.std;
-  const double norm = -static_cast<double>(D) * (std::log(p.std) + 0.5 * kLog2Pi);
-  double penalty_sum = 0.0;
+  const double g = 1.0 / B, var = std * std;
+  const double norm = -static_cast<double>(D) * (std::log(std) + 0.5 * kLog2Pi);
+  double actor_loss = 0.0, critic_loss = 0.0, penalty_sum = 0.0, d_sum = 0.0, d_abs = 0.0;
   for (size_t b = 0; b < Bz; ++b) {
     const float* a0 = &w.action[b * nz * D];
     double q = 0.0, penalty = 0.0;
@@ -181,24 +187,28 @@ LossStats white_window_gradients(const WindowBatch& w, const DenseNets& net, con
       q += e * e / var;
       double dm = -s.d[b] * e / var;  // d(-ln N d)/dA = -d (a - A) / std^2
       if (over > 0.0) {
-        penalty += p.beta * over * over;
-        dm += 2.0 * p.beta * over * (x > 0 ? 1.0 : -1.0);
+        penalty += beta * over * over;
+        dm += 2.0 * beta * over * (x > 0 ? 1.0 : -1.0);
       }
       s.d_mean0[b * D + i] = static_cast<float>(g * dm);
     }
     const double logp0 = -0.5 * q + norm;
-    out.actor_loss += -logp0 * s.d[b] + penalty;
-    out.critic_loss += -V0[b] * s.d[b];
+    actor_loss += -logp0 * s.d[b] + penalty;
+    critic_loss += -V0[b] * s.d[b];
     penalty_sum += penalty;
+    d_sum += s.d[b];
+    d_abs += std::abs(s.d[b]);
     s.d_v0[b] = static_cast<float>(-g * s.d[b]);
   }
-  out.bound_penalty = penalty_sum;
-  out.sums_to_means(B);
+  out.actor_loss = actor_loss * g;
+  out.critic_loss = critic_loss * g;
+  out.bound_penalty = penalty_sum * g;
+  out.d_mean = d_sum * g;
+  out.d_abs = d_abs * g;
   std::fill(actor_grad.begin(), actor_grad.end(), 0.0f);
   std::fill(critic_grad.begin(), critic_grad.end(), 0.0f);
   net.actor.backward(net.actor_params, s.actor0, s.d_mean0.data(), actor_grad.data(), nullptr);
   net.critic.backward(net.critic_params, s.critic0, s.d_v0.data(), critic_grad.data(), nullptr);
-  return out;
 }
 
 // ---- config
