@@ -144,7 +144,7 @@ LossStats acerac_gradients(const WindowBatch& w, const DenseNets& net, std::span
     const float* m = &w.mask[bz * nz];
     float* xp = &s.x_prev[bz * Dz];
     for (size_t i = 0; i < Dz; ++i) xp[i] = (w.prev_action[bz * Dz + i] - A_prev[bz * Dz + i]) * hp;
-    // Sequence log-densities under the current actor and under the behaviour (TNNLS eq. 5, factorised).
+    // Sequence log-densities under the current actor and under the behaviour (the O(L) factorisation above).
     double logp_now = 0.0, logp_old = 0.0;
     float* ez = &s.e_over_sd[bz * nz * Dz];
     for (int k = 0; k < n; ++k) {
