@@ -616,6 +616,7 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
   if (opt.plots && !groups.empty()) {
     for (const auto& t : tasks) fs::remove(out / "curves" / (t + ".png"), ec);
     for (const auto& [env, table] : vs_d_table_of) fs::remove(out / "curves" / (env + "-vs-d.png"), ec);
+    for (const auto& env : env_figs) fs::remove(out / "curves" / (env + "-all-d.png"), ec);
     for (const auto& [env, files_of] : goal_figs_of_env)
       for (const auto& f : files_of) fs::remove(out / f, ec);
     for (const auto& [g, f] : dist_fig_of) fs::remove(out / f, ec);

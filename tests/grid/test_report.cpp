@@ -449,6 +449,17 @@ TEST(Report, FinalAndAulcAgainstTheTimeDivisor) {
     EXPECT_NE(std::find(files.pngs.begin(), files.pngs.end(), png), files.pngs.end());
     EXPECT_NE(md.find("![Pendulum against d](" + png + ")"), std::string::npos) << md;
     EXPECT_FALSE(fs::exists(out / "curves" / "Ant-vs-d.png"));
+    // Written again where plotting fails: no figure of the previous report stays behind, listed or linked.
+    ReportOptions failing = opt;
+    failing.python = "/bin/false";
+    const ReportFiles again = write_report(groups, failing);
+    EXPECT_FALSE(again.plot_error.empty());
+    const std::string md_again = slurp(out / "report.md");
+    for (const std::string stale : {"curves/Pendulum-all-d.png", "curves/Pendulum-vs-d.png"}) {
+      EXPECT_FALSE(fs::exists(out / stale)) << stale;
+      EXPECT_EQ(std::find(again.pngs.begin(), again.pngs.end(), stale), again.pngs.end()) << stale;
+      EXPECT_EQ(md_again.find(stale), std::string::npos) << stale;
+    }
   }
 
   // Runs at one d only: no vs_d key, no table, no figure, no section.
