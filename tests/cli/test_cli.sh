@@ -4,6 +4,7 @@
 # gives byte-identical metrics (wall-clock columns excluded).
 set -u
 FINERL="$1"
+ROOT="$(cd "$(dirname "$0")/../.." && pwd)"  # the repository (plans/)
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
@@ -144,6 +145,20 @@ expect 2 "env.goal_view = tree is not allowed: must be one of flat, hierarchy" -
   { echo "FAIL: preset env keys"; fail=1; }
 expect 2 "env.velocity_scale applies to the MuJoCo tasks" -- \
   "$FINERL" train --algo acerac --preset acerac/mujoco --env Pendulum --steps 1 --out "$T/a"
+
+# plans/acer_mujoco_presets.yaml writes acerac/mujoco out as variant mujoco-rs0.1 (acerac/tnnls + the two scales):
+# its cell's command says so, and that command resolves to the preset's keys.
+grep_cell() { "$FINERL" grid --plan "$ROOT/plans/acer_mujoco_presets.yaml" --list 2>/dev/null | grep -F "$1"; }
+grep_cell "HalfCheetah-d1-acerac-mujoco-rs0.1-s0" | grep -q -- \
+  "--preset acerac/tnnls .*--set env.velocity_scale=0.1 --set acerac.reward_scale=0.1$" &&
+  "$FINERL" train --algo acerac --preset acerac/mujoco --env HalfCheetah --steps 1 --out "$T/mjpre" $Q \
+    2>/dev/null &&
+  "$FINERL" train --algo acerac --preset acerac/tnnls --set env.velocity_scale=0.1 --set acerac.reward_scale=0.1 \
+    --env HalfCheetah --steps 1 --out "$T/mjplan" $Q 2>/dev/null &&
+  diff <(grep -v -e "^  out:" -e "^  preset:" "$T/mjpre/config.yaml") \
+    <(grep -v -e "^  out:" -e "^  preset:" "$T/mjplan/config.yaml") >/dev/null &&
+  echo "ok: the presets plan's mujoco-rs0.1 cells are acerac/mujoco" ||
+  { echo "FAIL: the presets plan's mujoco-rs0.1 cells differ from acerac/mujoco"; fail=1; }
 
 # The hierarchies: --algo hac/hits set env.goal_view = hierarchy; a task preset refuses other tasks; HiTS is
 # 2 levels; a short HAC run with ASRD trains, reports the SRD and renders its live subgoal.
