@@ -1212,10 +1212,7 @@ TEST(Gradients, AcerAcerNAndSusacerEngineGradientsEqualAutogradOfTheLibTorchLoss
         got = susacer_gradients(w, core.dense_nets(), sd, p, scratch, ga, gc);
         ref = susacer_losses(wt, *core.actor, *core.critic, sd_t, p);
       } else {
-        white_window_forward(w, core.dense_nets(), sd, scratch);
-        for (size_t r = 0; r < static_cast<size_t>(w.batch * w.max_len); ++r)
-          scratch.log_ratio[r] = scratch.logpa[r] - w.behaviour[r];
-        got = white_window_gradients(w, core.dense_nets(), {sd, 0.95, 2.5, cc.beta}, scratch, ga, gc);
+        got = acer_n_gradients(w, core.dense_nets(), sd, 0.95, 2.5, cc.beta, scratch, ga, gc);
         ref = acer_n_losses(wt, *core.actor, *core.critic, sd_t, 0.95, 2.5, cc.beta);
       }
       expect_same_gradient(flat_grad(ref.actor, core.actor->parameters()), ga, "actor gradient");

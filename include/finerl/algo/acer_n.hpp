@@ -14,10 +14,13 @@ struct AcerNConfig {
   static AcerNConfig from(const Config& c, const EnvSpec& spec);
 };
 
-// In LibTorch: the reference that the agent's update on the engine (white_window_forward / _gradients, with the
-// log-ratio ln pi(a_k|s_k) - ln pi_old(a_k|s_k)) is tested against.
+// In LibTorch: the reference of acer_n_gradients.
 Losses acer_n_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& critic,
                      const torch::Tensor& std, double gamma, double b, double beta);
+// The gradients of acer_n_losses on the engine, into actor_grad and critic_grad (overwritten).
+LossStats acer_n_gradients(const WindowBatch& w, const DenseNets& nets, double std, double gamma, double b,
+                           double beta, WhiteWindowScratch& s, std::span<float> actor_grad,
+                           std::span<float> critic_grad);
 
 class AcerNAgent final : public Agent {
  public:

@@ -49,6 +49,16 @@ Losses acer_n_losses(const WindowTensors& w, nn::MlpImpl& actor, nn::MlpImpl& cr
   return out;
 }
 
+LossStats acer_n_gradients(const WindowBatch& w, const DenseNets& nets, double std, double gamma, double b,
+                           double beta, WhiteWindowScratch& s, std::span<float> actor_grad,
+                           std::span<float> critic_grad) {
+  white_window_forward(w, nets, std, s);
+  // The per-step log-ratio ln pi(a_k|s_k) - ln pi_old(a_k|s_k) (behaviour: ln pi_old).
+  for (size_t r = 0; r < static_cast<size_t>(w.batch) * static_cast<size_t>(w.max_len); ++r)
+    s.log_ratio[r] = s.logpa[r] - w.behaviour[r];
+  return white_window_gradients(w, nets, {std, gamma, b, beta}, s, actor_grad, critic_grad);
+}
+
 AcerNAgent::AcerNAgent(const AgentContext& ctx, const AcerNConfig& cfg)
     : core_(ctx, "acer-n", cfg.common, 0, 1), n_(static_cast<int>(cfg.n)) {}
 
@@ -60,14 +70,8 @@ UpdateStats AcerNAgent::update() {
   UpdateStats s;
   auto& c = core_;
   if (!c.replay->can_sample()) return s;
-  // acer_n_losses on the engine: the per-step log-ratio ln pi(a_k|s_k) - ln pi_old(a_k|s_k).
-  const auto& w = c.sample_window_batch(n_);
-  const auto nets = c.dense_nets();
-  white_window_forward(w, nets, c.cfg.std, scratch_);
-  for (size_t r = 0; r < static_cast<size_t>(w.batch) * static_cast<size_t>(w.max_len); ++r)
-    scratch_.log_ratio[r] = scratch_.logpa[r] - w.behaviour[r];
-  const auto l = white_window_gradients(w, nets, {c.cfg.std, c.cfg.gamma, c.cfg.b, c.cfg.beta}, scratch_,
-                                        c.actor_grad_span(), c.critic_grad_span());
+  const auto l = acer_n_gradients(c.sample_window_batch(n_), c.dense_nets(), c.cfg.std, c.cfg.gamma, c.cfg.b,
+                                  c.cfg.beta, scratch_, c.actor_grad_span(), c.critic_grad_span());
   c.step_flat();
   c.finish_stats(s, l);
   return s;
