@@ -1059,6 +1059,17 @@ void expect_same_gradient(const torch::Tensor& ref, const std::vector<float>& mi
   EXPECT_LT(worst / scale, 2e-5) << what << ": worst |difference| " << worst << " of max |gradient| "
                                  << scale;
 }
+
+// The engine's losses and ratio / d statistics against the LibTorch reference's.
+void expect_same_stats(const LossStats& got, const Losses& ref) {
+  const double tol = 1e-4;
+  EXPECT_NEAR(got.actor_loss, ref.actor.item<double>(), tol * (1 + std::abs(got.actor_loss)));
+  EXPECT_NEAR(got.critic_loss, ref.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
+  EXPECT_NEAR(got.rho_mean, ref.rho.mean().item<double>(), tol);
+  EXPECT_NEAR(got.rho_max, ref.rho.max().item<double>(), tol);
+  EXPECT_NEAR(got.d_mean, ref.d.mean().item<double>(), tol * (1 + std::abs(got.d_mean)));
+  EXPECT_NEAR(got.d_abs, ref.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
+}
 }  // namespace
 
 TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
@@ -1113,11 +1124,8 @@ TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
     const auto l = acerac_losses(window_tensors(w, 5, 3, 3), *core.actor, *core.critic, core.std_t, p);
     expect_same_gradient(flat_grad(l.actor, core.actor->parameters()), ga, "actor gradient");
     expect_same_gradient(flat_grad(l.critic, core.critic->parameters()), gcr, "critic gradient");
+    expect_same_stats(got, l);
     const double tol = 1e-4;
-    EXPECT_NEAR(got.actor_loss, l.actor.item<double>(), tol * (1 + std::abs(got.actor_loss)));
-    EXPECT_NEAR(got.critic_loss, l.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
-    EXPECT_NEAR(got.rho_mean, l.rho.mean().item<double>(), tol);
-    EXPECT_NEAR(got.rho_max, l.rho.max().item<double>(), tol);
     EXPECT_GT(got.rho_mean, 0.2);
     {
       torch::NoGradGuard no_grad;  // the penalty's value: Alg. 1 line 9's L(s_j), or the compat window mean
@@ -1131,8 +1139,6 @@ TEST(Gradients, AceracEngineGradientsEqualAutogradOfTheLibTorchLosses) {
       EXPECT_NEAR(got.bound_penalty, penalty.item<double>(), tol * (1 + got.bound_penalty));
       EXPECT_GT(got.bound_penalty, 0.0);
     }  // the ratios are of order 1, so every term of the gradients is exercised
-    EXPECT_NEAR(got.d_mean, l.d.mean().item<double>(), tol * (1 + std::abs(got.d_mean)));
-    EXPECT_NEAR(got.d_abs, l.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
   }
 }
 
@@ -1217,13 +1223,7 @@ TEST(Gradients, AcerAcerNAndSusacerEngineGradientsEqualAutogradOfTheLibTorchLoss
       }
       expect_same_gradient(flat_grad(ref.actor, core.actor->parameters()), ga, "actor gradient");
       expect_same_gradient(flat_grad(ref.critic, core.critic->parameters()), gc, "critic gradient");
-      const double tol = 1e-4;
-      EXPECT_NEAR(got.actor_loss, ref.actor.item<double>(), tol * (1 + std::abs(got.actor_loss)));
-      EXPECT_NEAR(got.critic_loss, ref.critic.item<double>(), tol * (1 + std::abs(got.critic_loss)));
-      EXPECT_NEAR(got.rho_mean, ref.rho.mean().item<double>(), tol);
-      EXPECT_NEAR(got.rho_max, ref.rho.max().item<double>(), tol);
-      EXPECT_NEAR(got.d_mean, ref.d.mean().item<double>(), tol * (1 + std::abs(got.d_mean)));
-      EXPECT_NEAR(got.d_abs, ref.d.abs().mean().item<double>(), tol * (1 + got.d_abs));
+      expect_same_stats(got, ref);
       EXPECT_GT(got.rho_mean, 0.1);  // ratios of order 1: the advantage terms are exercised
       EXPECT_GT(got.bound_penalty, 0.0);
       int cut = 0;
