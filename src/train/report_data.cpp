@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -391,18 +392,69 @@ std::map<const RunData*, std::string> variant_labels(
   return labels;
 }
 
+// The plan variant of a run that `finerl grid` made, read from its folder name "<env>-d<d>-<algo>[-<variant>]-s<seed>"
+// (the grid's cell name; env, d, algo and seed come from the run's config): "" for a cell without a variant,
+// nullopt for a folder named otherwise (a run made by hand).
+std::optional<std::string> grid_variant(const RunData& r) {
+  fs::path dir = fs::path(r.dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "runs/x/"
+  const std::string name = dir.filename().string();
+  const std::string head = r.env + "-d" + std::to_string(r.time_divisor) + "-" + r.algo;
+  const std::string tail = "-s" + std::to_string(r.seed);
+  if (name.size() < head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
+      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+    return std::nullopt;
+  const std::string mid = name.substr(head.size(), name.size() - head.size() - tail.size());
+  if (mid.empty()) return std::string();
+  if (mid.size() < 2 || mid[0] != '-') return std::nullopt;
+  return mid.substr(1);
+}
+
+// Labels from the plan's variant names, for an algorithm at one d whose runs were all made by a grid and whose
+// runs of one name (per task) have the same resolved configuration up to bookkeeping keys, `run.preset` (a
+// preset only says where the values came from: a copied cell or a renamed preset keeps its group) and keys that
+// only some of them record (added to finerl between their builds). nullopt
+// otherwise: then the labels are derived from the config keys, so that no label ever merges two configurations.
+std::optional<std::map<const RunData*, std::string>> plan_variant_labels(
+    const std::vector<const std::vector<const RunData*>*>& buckets) {
+  std::map<const RunData*, std::string> labels;
+  for (const auto* b : buckets) {
+    std::map<std::string, std::vector<const RunData*>> by_name;
+    for (const auto* r : *b) {
+      const auto v = grid_variant(*r);
+      if (!v) return std::nullopt;
+      labels[r] = *v;
+      by_name[*v].push_back(r);
+    }
+    for (const auto& [name, rs] : by_name)
+      for (const auto& k : differing_keys(rs)) {
+        if (k == "run.preset") continue;
+        // A key that some runs lack and the others hold at one value was added to finerl between their
+        // builds (a new key keeps the old behaviour by default): the same configuration.
+        std::set<std::string> present;
+        for (const auto* r : rs)
+          if (const auto it = r->config.find(k); it != r->config.end()) present.insert(it->second);
+        if (present.size() > 1) return std::nullopt;
+      }
+  }
+  return labels;
+}
+
 }  // namespace
 
 std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
-  // Buckets by (env, d, algo); inside, the differing non-bookkeeping keys form the groups, labelled per
-  // (d, algo) across the tasks.
+  // Buckets by (env, d, algo); inside, the plan's variant names (runs made by a grid) or else the differing
+  // non-bookkeeping keys form the groups, labelled per (d, algo) across the tasks.
   std::map<BucketKey, std::vector<const RunData*>> buckets;
   for (const auto& r : runs) buckets[{r.env, r.time_divisor, r.algo}].push_back(&r);
   std::map<std::pair<int, std::string>, std::vector<const std::vector<const RunData*>*>> by_algo;
   for (const auto& [key, members] : buckets)
     by_algo[{std::get<1>(key), std::get<2>(key)}].push_back(&members);
   std::map<const RunData*, std::string> labels;
-  for (const auto& [k, bs] : by_algo) labels.merge(variant_labels(bs, k.second));
+  for (const auto& [k, bs] : by_algo) {
+    auto from_plan = plan_variant_labels(bs);
+    labels.merge(from_plan ? *from_plan : variant_labels(bs, k.second));
+  }
   std::vector<GroupResult> out;
   for (const auto& [key, members] : buckets) {
     const std::set<std::string> differing = differing_keys(members);

@@ -324,6 +324,53 @@ TEST(Report, VariantLabelsAreTheSameOnEveryTask) {
   if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
 }
 
+void set_preset(const fs::path& run, const std::string& preset) {
+  const fs::path cfg = run / "config.yaml";
+  std::string text = slurp(cfg);
+  const std::string no_preset = "preset: \"\"";
+  text.replace(text.find(no_preset), no_preset.size(), "preset: " + preset);
+  std::ofstream(cfg) << text;
+}
+
+// Runs a grid made (folders "<env>-d<d>-<algo>[-<variant>]-s<seed>") are labelled by the plan's variant names, the
+// same at every d, and a differing run.preset alone does not split a group; a name that stands for two
+// configurations, or a folder that does not match its config, falls back to the labels from the keys.
+TEST(Report, GridRunsAreLabelledByTheirPlanVariant) {
+  const fs::path root = temp_dir("plan_variants");
+  const std::vector<Row> rows{{0, 0}, {100, 10}, {200, 20}};
+  const std::string mujoco = "acerac:\n  std: 0.4\n  reward_scale: 0.1\n";
+  const std::string tnnls = "acerac:\n  std: 0.4\n  reward_scale: 1\n";
+  make_run(root / "Hopper-d1-acerac-mujoco-s0", "acerac", "Hopper", 1, 0, rows, mujoco);
+  // Seed 1 was made by a later build that records a key added since (at its default).
+  make_run(root / "Hopper-d1-acerac-mujoco-s1", "acerac", "Hopper", 1, 1, rows, mujoco + "  new_key: 1\n");
+  set_preset(root / "Hopper-d1-acerac-mujoco-s0", "acerac/mujoco");  // a copied cell: other preset, same keys
+  set_preset(root / "Hopper-d1-acerac-mujoco-s1", "acerac/tnnls");
+  make_run(root / "Hopper-d1-acerac-tnnls-s0", "acerac", "Hopper", 1, 0, rows, tnnls);
+  make_run(root / "Hopper-d1-sac-s0", "sac", "Hopper", 1, 0, rows);
+  // At d = 10 only one variant has run so far: the keys alone would label it "acerac".
+  make_run(root / "Hopper-d10-acerac-mujoco-s0", "acerac", "Hopper", 10, 0, rows, mujoco);
+  // One name, two configurations: labelled from the keys.
+  make_run(root / "Walker2d-d1-susacer-x-s0", "susacer", "Walker2d", 1, 0, rows, "susacer:\n  e0: 2\n");
+  make_run(root / "Walker2d-d1-susacer-x-s1", "susacer", "Walker2d", 1, 1, rows, "susacer:\n  e0: 4\n");
+  // A folder whose name says seed 1 for a seed-0 run is not a grid cell.
+  make_run(root / "Walker2d-d1-ppo-a-s1", "ppo", "Walker2d", 1, 0, rows, "ppo:\n  lr: 1\n");
+  make_run(root / "Walker2d-d1-ppo-b-s1", "ppo", "Walker2d", 1, 1, rows, "ppo:\n  lr: 2\n");
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  std::vector<std::string> labels;
+  for (const auto& g : groups) labels.push_back(g.label() + " @ " + g.task());
+  std::sort(labels.begin(), labels.end());
+  EXPECT_EQ(labels, (std::vector<std::string>{
+                        "acerac (mujoco) @ Hopper-d1", "acerac (mujoco) @ Hopper-d10",
+                        "acerac (tnnls) @ Hopper-d1", "ppo (lr=1) @ Walker2d-d1", "ppo (lr=2) @ Walker2d-d1",
+                        "sac @ Hopper-d1", "susacer (e0=2) @ Walker2d-d1", "susacer (e0=4) @ Walker2d-d1"}));
+  const GroupResult& m = find(groups, "acerac (mujoco)", "Hopper-d1");
+  EXPECT_EQ(m.run_dirs.size(), 2u);
+  EXPECT_NE(m.config_diff.find("reward_scale=0.1"), std::string::npos) << m.config_diff;
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
 // The figures' legend sits below the axes (covering no curve) and inside the saved image, also with many long
 // labels. plot.py --layout reports where matplotlib put everything.
 TEST(Report, LegendsStayOutOfTheAxesAndInsideTheFigure) {

@@ -7,7 +7,9 @@
 //  * Groups: runs with equal (run.algo, run.env, env.time_divisor) and equal resolved config apart from seeds
 //    and bookkeeping keys (threads, output folder ...). Of the keys whose values differ inside an (algo, env,
 //    d) bucket, the variant names the fewest needed to tell the bucket's groups apart (the preset first, then
-//    the keys with the most values), e.g. "e0=2, t_e=3e4"; config_diff lists all of them.
+//    the keys with the most values), e.g. "e0=2, t_e=3e4"; config_diff lists all of them. Runs that `finerl grid`
+//    made (folders named "<env>-d<d>-<algo>[-<variant>]-s<seed>") take the plan's variant name instead, unless
+//    two runs of one name differ in a resolved key other than run.preset.
 //  * Step grid of a group: g_k = k * delta, delta = the most common interval between evaluations. The value
 //    of a run at g_k is its last evaluation with env_step in (g_k - delta, g_k] (an evaluation at step x lands on
 //    ceil(x / delta) * delta, as in visualise.py); missing (NaN) if there is none. A grid is at most
