@@ -191,18 +191,32 @@ RunData load_run(const std::string& dir) {
     for (const auto& c : cells) row.push_back(to_double(c));
     r.rows.push_back(std::move(row));
   }
-  double status_total = kNaN;
+  double status_total = kNaN, status_steps = kNaN, status_wall = kNaN;
+  r.cpu_time_s = kNaN;
   std::ifstream st(fs::path(dir) / "status.json");
   if (st) {
     try {
       const auto j = nlohmann::json::parse(st);
       r.state = j.value("state", "");
-      if (j.contains("total_steps") && j["total_steps"].is_number())
-        status_total = j["total_steps"].get<double>();
+      const auto number = [&](const char* k) {
+        return j.contains(k) && j[k].is_number() ? j[k].get<double>() : kNaN;
+      };
+      status_total = number("total_steps");
+      status_steps = number("env_step");
+      status_wall = number("wall_time_s");
+      r.cpu_time_s = number("cpu_time_s");
     } catch (const nlohmann::json::exception&) {
       r.state.clear();
     }
   }
+  const auto last_finite = [&](const char* column) {
+    double v = kNaN;
+    for (double x : r.column(column))
+      if (std::isfinite(x)) v = x;
+    return v;
+  };
+  r.env_steps = std::isfinite(status_steps) ? status_steps : last_finite("env_step");
+  r.wall_time_s = std::isfinite(status_wall) ? status_wall : last_finite("wall_time_s");
   const auto steps_it = r.config.find("train.steps");
   r.total_steps = steps_it != r.config.end() ? to_double(steps_it->second) : kNaN;
   if (!(r.total_steps > 0)) r.total_steps = status_total;
@@ -483,6 +497,7 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
       g.dt = kNaN;
       for (const auto* r : rs) {
         g.run_dirs.push_back(r->dir);
+        g.costs.push_back({r->dir, r->state, r->seed, r->env_steps, r->wall_time_s, r->cpu_time_s});
         g.finished += r->state == "finished";
         step_lists.push_back(r->column("env_step"));
         for (double s : step_lists.back())

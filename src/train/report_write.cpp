@@ -437,6 +437,83 @@ std::string python_interpreter(const std::string& python) {
   throw UsageError("--python " + python + ": not found on PATH");
 }
 
+// What the runs cost (docs/report.md, "Cost"): one row per run, ordered as the groups (task, label) and by seed
+// inside a group, then the totals. Env steps/s = the run's env steps over its wall time (all sessions).
+struct CostRow {
+  const GroupResult* group;
+  const RunCost* run;
+};
+std::vector<CostRow> cost_rows(const std::vector<GroupResult>& groups) {
+  std::vector<CostRow> rows;
+  for (const auto& g : groups) {
+    const size_t first = rows.size();
+    for (const auto& c : g.costs) rows.push_back({&g, &c});
+    std::stable_sort(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end(),
+                     [](const CostRow& a, const CostRow& b) { return a.run->seed < b.run->seed; });
+  }
+  return rows;
+}
+struct CostTotals {
+  double env_steps = 0.0, wall_s = 0.0, cpu_s = 0.0;
+  size_t runs = 0, without_cpu = 0;
+};
+CostTotals cost_totals(const std::vector<CostRow>& rows) {
+  CostTotals t;
+  for (const auto& r : rows) {
+    ++t.runs;
+    if (std::isfinite(r.run->env_steps)) t.env_steps += r.run->env_steps;
+    if (std::isfinite(r.run->wall_time_s)) t.wall_s += r.run->wall_time_s;
+    if (std::isfinite(r.run->cpu_time_s))
+      t.cpu_s += r.run->cpu_time_s;
+    else
+      ++t.without_cpu;
+  }
+  return t;
+}
+double steps_per_s(const RunCost& c) {
+  return c.wall_time_s > 0 ? c.env_steps / c.wall_time_s : std::nan("");
+}
+std::string hours(double s) {
+  return std::isfinite(s) ? fmt_num(s / 3600.0, "%.2f") : std::string("–");
+}
+std::string cpu_hours(const CostTotals& t) {  // "–" when no run recorded its CPU time
+  return t.without_cpu == t.runs ? std::string("–") : hours(t.cpu_s);
+}
+
+std::string cost_md(const std::vector<GroupResult>& groups) {
+  const auto rows = cost_rows(groups);
+  std::string md = "| Task | Algorithm | Seed | State | Env steps | Wall (h) | CPU (h) | Env steps/s |\n";
+  md += "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    const RunCost& c = *r.run;
+    md += "| " + r.group->task() + " | " + md_escape(r.group->label()) + " | " + std::to_string(c.seed) +
+          " | " + (c.state.empty() ? std::string("–") : c.state) + " | " +
+          (std::isfinite(c.env_steps) ? fmt_num(c.env_steps, "%.0f") : std::string("–")) + " | " +
+          hours(c.wall_time_s) + " | " + hours(c.cpu_time_s) + " | " +
+          (std::isfinite(steps_per_s(c)) ? fmt_num(steps_per_s(c), "%.0f") : std::string("–")) + " |\n";
+  }
+  const CostTotals t = cost_totals(rows);
+  md += "| **total** | " + std::to_string(t.runs) + " runs | | | " + fmt_num(t.env_steps, "%.0f") + " | " +
+        hours(t.wall_s) + " | " + cpu_hours(t) +
+        (t.without_cpu ? " (" + std::to_string(t.without_cpu) + " runs without CPU time)" : std::string()) +
+        " | |\n";
+  return md;
+}
+
+std::string cost_csv(const std::vector<GroupResult>& groups) {
+  std::string csv =
+      "env,time_divisor,algo,variant,seed,state,env_steps,wall_time_s,cpu_time_s,env_steps_per_s,"
+      "run_dir\n";
+  for (const auto& r : cost_rows(groups)) {
+    const RunCost& c = *r.run;
+    csv += r.group->env + "," + std::to_string(r.group->time_divisor) + "," + r.group->algo + "," +
+           csv_text(r.group->variant) + "," + std::to_string(c.seed) + "," + c.state + "," +
+           csv_num(c.env_steps) + "," + csv_num(c.wall_time_s) + "," + csv_num(c.cpu_time_s) + "," +
+           csv_num(steps_per_s(c)) + "," + csv_text(c.dir) + "\n";
+  }
+  return csv;
+}
+
 ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOptions& opt) {
   check_report_options(opt);
   const fs::path out = opt.out_dir;
@@ -488,6 +565,8 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
                matrix_csv(groups, success_tasks, success_labels, success_aulc_m));
   }
   write_file(out / "results.csv", results_csv(groups, any_success));
+  write_file(out / "tables" / "cost.md", cost_md(groups));
+  write_file(out / "tables" / "cost.csv", cost_csv(groups));
   for (const auto& [t, gs] : by_task) write_file(out / "tables" / (t + ".md"), task_md(gs));
 
   // Curves: one figure per task, one per env with several divisors (physical time axis).
@@ -720,6 +799,18 @@ ReportFiles write_report(const std::vector<GroupResult>& groups, const ReportOpt
       md += "\n";
     }
     md += "\n</details>\n\n";
+  }
+  {
+    const CostTotals t = cost_totals(cost_rows(groups));
+    md += "## Cost\n\n" + std::to_string(t.runs) + " runs, " + fmt_num(t.env_steps, "%.0f") + " env steps, " +
+          hours(t.wall_s) + " wall hours, " + cpu_hours(t) + " CPU hours";
+    if (t.without_cpu)
+      md += " (" + std::to_string(t.without_cpu) +
+            " runs without CPU time: made by a build that did not record it)";
+    md +=
+        ". Per run: [tables/cost.md](tables/cost.md), [cost.csv](tables/cost.csv).\n\n<details><summary>per "
+        "run</summary>\n\n" +
+        cost_md(groups) + "\n</details>\n";
   }
   write_file(out / "report.md", md);
   return files;

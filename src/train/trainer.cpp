@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +22,13 @@ namespace {
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// CPU time of this process so far: every thread (LibTorch's and BLAS's included), user and system.
+double process_cpu_s() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return std::nan("");
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 ProgressMode parse_progress(const std::string& s) {
@@ -339,8 +347,8 @@ void Trainer::save_checkpoint(const std::string& path) const {
   ar.put("trainer/episode_return", s.episode_return);
   ar.put("trainer/train_return_sum", s.train_return_sum);
   ar.put("trainer/best_eval", s.best_eval);
-  const double elapsed = session_start_ > 0 ? now_s() - session_start_ : 0.0;
-  ar.put("trainer/wall_time_s", wall_at_session_start_ + elapsed);
+  ar.put("trainer/wall_time_s", wall_time_now());
+  ar.put("trainer/cpu_time_s", cpu_time_now());
   nlohmann::json names = nlohmann::json::array();
   std::vector<double> sums;
   for (const auto& [n, v] : s.stat_sums) names.push_back(n), sums.push_back(v);
@@ -378,6 +386,7 @@ void Trainer::load_checkpoint(const std::string& path) {
   s.train_return_sum = ar.get<double>("trainer/train_return_sum");
   s.best_eval = ar.get<double>("trainer/best_eval");
   s.wall_time_s = ar.get<double>("trainer/wall_time_s");
+  s.cpu_time_s = ar.has("trainer/cpu_time_s") ? ar.get<double>("trainer/cpu_time_s") : std::nan("");  // older
   std::vector<std::string> names;  // a JSON list of strings
   try {
     const auto j = nlohmann::json::parse(ar.get_string("trainer/stat_names"));
@@ -397,6 +406,14 @@ void Trainer::load_checkpoint(const std::string& path) {
   if (ar.has("env/eval_state")) eval_env_.set_state(ar.get_vector<double>("env/eval_state"));  // older: none
   agent_.load(ar);
   wall_at_session_start_ = s.wall_time_s;
+  cpu_at_session_start_ = s.cpu_time_s;
+}
+
+double Trainer::wall_time_now() const {
+  return wall_at_session_start_ + (session_start_ > 0 ? now_s() - session_start_ : 0.0);
+}
+double Trainer::cpu_time_now() const {
+  return cpu_at_session_start_ + (session_start_ > 0 ? process_cpu_s() - cpu_session_start_ : 0.0);
 }
 
 void Trainer::write_checkpoint() {
@@ -411,7 +428,9 @@ void Trainer::write_status(const std::string& st, const std::string& error, int 
                               {"env_step", state_.env_step},
                               {"total_steps", opts_.total_steps},
                               {"algo", opts_.algo},
-                              {"env", opts_.env}};
+                              {"env", opts_.env},
+                              {"wall_time_s", wall_time_now()},
+                              {"cpu_time_s", cpu_time_now()}};  // null: resumed from an older checkpoint
   if (!error.empty()) j["error"] = error;
   if (signal != 0) j["signal"] = signal_name(signal);
   write_file_atomic(opts_.out_dir + "/status.json", j.dump(2) + "\n");
@@ -485,6 +504,7 @@ TrainOutcome Trainer::run() {
 
 TrainOutcome Trainer::run_loop() {
   session_start_ = now_s();
+  cpu_session_start_ = process_cpu_s();
   row_callback_stop_ = false;
   last_progress_ = session_start_;
   steps_at_session_start_ = state_.env_step;

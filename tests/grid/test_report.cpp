@@ -208,6 +208,45 @@ TEST(Report, SyntheticRunsGiveExactStatisticsAndTables) {
   if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
 }
 
+// The cost of each run: env steps and wall/CPU time from status.json (the trainer's totals over all sessions);
+// a run of a build that did not record them takes its wall time from the last metrics row and has no CPU time,
+// which the total says.
+TEST(Report, CostTableListsEveryRunAndTheTotals) {
+  const fs::path root = temp_dir("cost");
+  const std::vector<Row> rows{{0, 0}, {100, 10}, {300, 20}};
+  make_run(root / "a0", "acer", "Hopper", 1, 0, rows);
+  std::ofstream(root / "a0" / "status.json")
+      << R"({"state": "finished", "env_step": 720000, "total_steps": 720000, "wall_time_s": 7200, )"
+      << R"("cpu_time_s": 3600})";
+  make_run(root / "a1", "acer", "Hopper", 1, 1, rows, "", "interrupted");  // no times in status.json
+  std::vector<RunData> runs;
+  for (const auto& d : find_runs({root.string()})) runs.push_back(load_run(d));
+  const auto groups = analyse_runs(runs);
+  ASSERT_EQ(groups.size(), 1u);
+  ASSERT_EQ(groups[0].costs.size(), 2u);
+  const fs::path out = root / "report";
+  ReportOptions opt;
+  opt.out_dir = out.string();
+  opt.plots = false;
+  write_report(groups, opt);
+  const std::string md = slurp(out / "tables" / "cost.md");
+  EXPECT_NE(md.find("| Hopper-d1 | acer | 0 | finished | 720000 | 2.00 | 1.00 | 100 |"), std::string::npos)
+      << md;
+  // Seed 1: 300 steps (status.json) in 0.3 s (the last row's wall_time_s = step / 1000), CPU time unknown.
+  EXPECT_NE(md.find("| Hopper-d1 | acer | 1 | interrupted | 300 | 0.00 | – | 1000 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| **total** | 2 runs | | | 720300 | 2.00 | 1.00 (1 runs without CPU time) | |"),
+            std::string::npos)
+      << md;
+  const std::string csv = slurp(out / "tables" / "cost.csv");
+  EXPECT_NE(csv.find("Hopper,1,acer,\"\",0,finished,720000,7200,3600,100,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("Hopper,1,acer,\"\",1,interrupted,300,0.3,,1000,"), std::string::npos) << csv;
+  EXPECT_NE(
+      slurp(out / "report.md").find("## Cost\n\n2 runs, 720300 env steps, 2.00 wall hours, 1.00 CPU hours"),
+      std::string::npos);
+  if (!std::getenv("FINERL_KEEP_TEST_OUTPUT")) fs::remove_all(root);
+}
+
 // Variants that differ in many keys (a preset moves ten of them) are labelled by the fewest keys that tell the
 // groups apart; a figure of one algorithm puts the algorithm in its title and the variants in the legend.
 TEST(Report, LabelsNameOnlyTheKeysThatTellGroupsApart) {

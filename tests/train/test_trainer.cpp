@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "finerl/algo/random_agent.hpp"
+#include "finerl/core/archive.hpp"
 #include "finerl/core/error.hpp"
 #include "finerl/train/evaluate.hpp"
 #include "finerl/train/trainer.hpp"
@@ -132,12 +133,24 @@ TEST(Trainer, ResumeAfterSigintEqualsUninterruptedRun) {
     EXPECT_EQ(t.state().env_step, 1696);
     EXPECT_NE(read_file(b.path / "status.json").find("\"interrupted\""), std::string::npos);
   }
+  // status.json keeps the run's cost: wall and CPU time, summed over its sessions.
+  const auto cost = [&] {
+    const auto j = nlohmann::json::parse(read_file(b.path / "status.json"));
+    EXPECT_TRUE(j["wall_time_s"].is_number() && j["cpu_time_s"].is_number()) << j.dump();
+    return std::pair{j.value("wall_time_s", -1.0), j.value("cpu_time_s", -1.0)};
+  };
+  const auto [wall1, cpu1] = cost();
+  EXPECT_GT(wall1, 0.0);
+  EXPECT_GT(cpu1, 0.0);
   RunSetup s(b.str());
   Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
   t.load_checkpoint(b.str() + "/checkpoints/latest.ckpt");
   EXPECT_EQ(t.state().env_step, 1696);
   EXPECT_EQ(t.run(), TrainOutcome::Finished);
   EXPECT_EQ(strip_wall_clock(read_file(b.path / "metrics.csv")), reference);
+  const auto [wall2, cpu2] = cost();
+  EXPECT_GT(wall2, wall1);
+  EXPECT_GT(cpu2, cpu1);
 }
 
 // SIGTERM (kill, scancel, a preemption, the time limit) and SIGUSR1 (what a Slurm batch script asks for ahead of
@@ -193,12 +206,24 @@ TEST(Trainer, ResumeAfterKillBetweenCheckpointsEqualsUninterruptedRun) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 137);
+  // The checkpoint as a build before the CPU-time record wrote it: the run resumes, and its CPU time is
+  // unknown (null), not this session's alone.
+  const std::string ck = b.str() + "/checkpoints/latest.ckpt";
+  const Archive full = Archive::read_file(ck);
+  ASSERT_TRUE(full.has("trainer/cpu_time_s"));
+  Archive older;
+  for (const auto& k : full.keys())
+    if (k != "trainer/cpu_time_s") older.put_bytes(k, full.get_bytes(k));
+  older.write_file(ck);
   RunSetup s(b.str());
   Trainer t(*s.env, *s.eval_env, s.agent, s.opts);
-  t.load_checkpoint(b.str() + "/checkpoints/latest.ckpt");
+  t.load_checkpoint(ck);
   EXPECT_EQ(t.state().env_step, 2000);
   EXPECT_EQ(t.run(), TrainOutcome::Finished);
   EXPECT_EQ(strip_wall_clock(read_file(b.path / "metrics.csv")), reference);
+  const auto st = nlohmann::json::parse(read_file(b.path / "status.json"));
+  EXPECT_TRUE(st["cpu_time_s"].is_null()) << st.dump();
+  EXPECT_TRUE(st["wall_time_s"].is_number()) << st.dump();
 }
 
 TEST(Trainer, RejectsCheckpointsOfAnotherAlgorithmOrEnvAndTruncatedFiles) {

@@ -47,6 +47,9 @@ struct RunData {
   std::vector<std::string> columns;           // metrics.csv header
   std::vector<std::vector<double>> rows;      // metrics.csv values (NaN for nan / empty)
   double total_steps = 0.0;  // train.steps of the config, else status.json's total_steps, else the last step
+  // Cost: env steps done (status.json, else the last metrics row), wall time (status.json, else the last
+  // row's wall_time_s) and CPU time (status.json only: NaN for runs of builds that did not record it).
+  double env_steps = 0.0, wall_time_s = 0.0, cpu_time_s = 0.0;
   std::vector<double> column(const std::string& name) const;  // all NaN if the column is absent
   bool has_values(const std::string& name) const;             // the column exists and has a finite value
 };
@@ -89,16 +92,24 @@ struct Stat {
 };
 Stat stat_of(const std::vector<double>& per_run);  // population std over the finite entries
 
+// What one run cost (docs/report.md, "Cost").
+struct RunCost {
+  std::string dir, state;
+  int64_t seed = 0;
+  double env_steps = 0.0, wall_time_s = 0.0, cpu_time_s = 0.0;  // NaN where unknown
+};
+
 struct GroupResult {
   std::string algo, env;
   std::string variant;      // "e0=2, t_e=3e4": the differing keys needed to tell the groups apart ("" if one)
   std::string config_diff;  // every key that differs inside the bucket, with this group's values
   int time_divisor = 1;
   std::vector<std::string> run_dirs;
-  int finished = 0;           // runs whose status is "finished"
-  double delta = 0.0;         // grid step (env steps)
-  double dt = 0.0;            // physical seconds per env step (NaN if unknown)
-  std::vector<double> steps;  // grid
+  std::vector<RunCost> costs;  // one per run, in run_dirs' order
+  int finished = 0;            // runs whose status is "finished"
+  double delta = 0.0;          // grid step (env steps)
+  double dt = 0.0;             // physical seconds per env step (NaN if unknown)
+  std::vector<double> steps;   // grid
   std::vector<double> curve_mean, curve_std;
   std::vector<int> curve_n;
   Stat final_return, aulc, smoothness, hf_share;

@@ -68,6 +68,9 @@ struct TrainerState {
   int64_t stat_count = 0;
   double best_eval = -std::numeric_limits<double>::infinity();
   double wall_time_s = 0.0;  // accumulated over sessions (informational)
+  // CPU time of the training process over its sessions (all threads; informational). NaN when the run was
+  // resumed from a checkpoint of a build that did not record it.
+  double cpu_time_s = 0.0;
   MetricsTable metrics;
 };
 
@@ -99,6 +102,8 @@ class Trainer {
   void log_line(const std::string& line) const;    // log.txt and stderr (unless progress is none)
   void append_log(const std::string& line) const;  // log.txt only
   void show_progress(bool force);
+  double wall_time_now() const;  // wall and CPU time over all sessions so far
+  double cpu_time_now() const;
 
   Env& env_;
   Env& eval_env_;
@@ -111,6 +116,7 @@ class Trainer {
   // scratch buffers (no per-step allocation)
   std::vector<float> action_, next_obs_, eval_actions_;
   double session_start_ = 0.0, last_progress_ = 0.0, wall_at_session_start_ = 0.0;
+  double cpu_session_start_ = 0.0, cpu_at_session_start_ = 0.0;  // process CPU time at run(); the total then
   int64_t steps_at_session_start_ = 0;
   bool tty_ = false;
 };
