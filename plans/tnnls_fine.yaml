@@ -4,8 +4,11 @@
 # (the same physical time, 5000 s on HalfCheetah, and the same number of updates at every d), 3 seeds, 5
 # deterministic episodes every 1e4 * d steps. The paper ran 3e6 base steps and 5 seeds (plans/tnnls.yaml).
 # Variant "tnnls": every agent with its TNNLS preset; variant "mujoco" (ACER and ACERAC only): their MuJoCo presets'
-# settings (docs/presets.md, docs/results-acer.md "MuJoCo presets"). 180 cells; not all are run:
-# docs/results-fine.md lists the cells run, in order, with their --cell lists.
+# settings (docs/presets.md, docs/results-acer.md "MuJoCo presets"). 252 cells (7 agent-variants x 4 tasks x 3 d x
+# 3 seeds); not all are run: docs/results-fine.md lists the cells run, in order, with their --cell lists. Cells
+# with the resolved configuration of a cell of plans/acer_mujoco_diagnosis.yaml or
+# plans/acer_family_mujoco_presets.yaml (ACERAC and ACER at d = 1 on HalfCheetah and Hopper, seeds 0 and 1) are
+# copies of those runs, each with a notes.txt that says so.
 name: tnnls_fine
 description: TNNLS fine-discretization claim at 1e5 base steps (acerac, acer, sac, ppo, cdau x 4 tasks x d 1/3/10 x 3 seeds)
 algos: [acerac, acer, sac, ppo, cdau]
