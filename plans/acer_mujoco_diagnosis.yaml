@@ -33,3 +33,6 @@ variants:
   # Reward scale 0.1 shrinks |d| 10x and so makes the bound penalty 10x heavier against the policy gradient:
   # beta x 10 with the rewards unchanged separates that from the critic's target scale.
   - {name: beta1, set: {acerac.beta: 1.0}}
+  # A memory smaller than the run (mem1e5 never fills in 1e5 steps, so it is the base cells): replayed data at
+  # most 3e4 steps old.
+  - {name: mem3e4, set: {acerac.memory_size: 30000}}
