@@ -81,4 +81,24 @@ expect 2 "$T/run is a run folder" -- "$FINERL" report --runs "$T/run" --out "$T/
 [ -e "$T/run/report" ] || [ -e "$T/run/a" ] && { echo "FAIL: a report inside a run folder was written"; fail=1; }
 expect 0 "" -- "$FINERL" report --runs "$T/run" --out "$T/rep" --no-plots
 [ -s "$T/rep/report.md" ] || { echo "FAIL: no report"; fail=1; }
+
+# scripts/archive-runs.sh keeps what a report needs and nothing else: the report of the archive has the same
+# results table as the report of the runs themselves.
+ARCHIVE="$(dirname "$0")/../../scripts/archive-runs.sh"
+mkdir -p "$T/grid" && cp -r "$T/run" "$T/grid/Pendulum-d1-random-s3"
+echo "copied from another plan" > "$T/grid/Pendulum-d1-random-s3/notes.txt"
+out=$(bash "$ARCHIVE" "$T/grid" "$T/arch" 2>&1)
+[[ "$out" == "archived 1 runs from $T/grid into $T/arch" ]] || { echo "FAIL: archive-runs.sh: $out"; fail=1; }
+a="$T/arch/Pendulum-d1-random-s3"
+for f in config.yaml metrics.csv status.json notes.txt; do
+  cmp -s "$T/grid/Pendulum-d1-random-s3/$f" "$a/$f" || { echo "FAIL: archive lacks or changed $f"; fail=1; }
+done
+left=$(cd "$a" && ls | tr '\n' ' ')
+[[ "$left" == "config.yaml metrics.csv notes.txt status.json " ]] || { echo "FAIL: archive holds more: $left"; fail=1; }
+expect 0 "" -- "$FINERL" report --runs "$T/grid" --out "$T/rep-runs" --no-plots
+expect 0 "" -- "$FINERL" report --runs "$T/arch" --out "$T/rep-arch" --no-plots
+if cmp -s "$T/rep-runs/results.csv" "$T/rep-arch/results.csv"; then echo "ok: the archive's report equals the runs' report"
+else echo "FAIL: the archive's results.csv differs"; diff "$T/rep-runs/results.csv" "$T/rep-arch/results.csv"; fail=1; fi
+expect 2 "usage:" -- bash "$ARCHIVE" "$T/grid"
+expect 2 "$T/nowhere is not a folder" -- bash "$ARCHIVE" "$T/nowhere" "$T/arch2"
 exit $fail
