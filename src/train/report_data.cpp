@@ -472,10 +472,11 @@ std::vector<GroupResult> analyse_runs(const std::vector<RunData>& runs) {
   std::vector<GroupResult> out;
   for (const auto& [key, members] : buckets) {
     const std::set<std::string> differing = differing_keys(members);
+    const std::string& algo = std::get<2>(key);  // clang < 16 cannot capture a structured binding
     auto describe = [&](const RunData* r) {
       std::string v;
       for (const auto& k : differing)
-        v += (v.empty() ? "" : ", ") + short_key(std::get<2>(key), k) + "=" + config_value(r, k);
+        v += (v.empty() ? "" : ", ") + short_key(algo, k) + "=" + config_value(r, k);
       return v;
     };
     std::map<std::string, std::vector<const RunData*>> by_variant;

@@ -59,7 +59,8 @@ extern "C" void on_stop_signal(int sig) {
 
 void accumulate(std::vector<std::pair<std::string, double>>& sums, const UpdateStats& s) {
   for (const auto& [name, v] : s.values) {
-    auto it = std::find_if(sums.begin(), sums.end(), [&](const auto& p) { return p.first == name; });
+    const std::string& key = name;  // clang < 16 cannot capture a structured binding
+    auto it = std::find_if(sums.begin(), sums.end(), [&](const auto& p) { return p.first == key; });
     if (it == sums.end())
       sums.emplace_back(name, v);
     else
