@@ -6,8 +6,10 @@
 #
 #   scripts/archive-runs.sh runs/acer_family_mujoco_presets results/acer_family_mujoco_presets
 #
-# A run folder is any folder under SRC with a config.yaml and a metrics.csv; its path below SRC is kept.
-# Copying again overwrites the archived files of a run with its current ones (a resumed run's later rows).
+# A run folder is any folder under SRC with a config.yaml and a metrics.csv; its path below SRC is kept. Only
+# runs whose status.json says finished or failed are archived (a failed run is evidence too); a running or
+# stopped run is listed as skipped: it can only be resumed from its checkpoint, which the archive lacks.
+# Copying again overwrites the archived files of a run with its current ones.
 set -euo pipefail
 if [[ $# -ne 2 ]]; then
   echo "usage: $0 SRC_RUNS_DIR DEST_ARCHIVE_DIR" >&2
@@ -23,6 +25,11 @@ count=0
 while IFS= read -r -d '' cfg; do
   run=$(dirname "$cfg")
   [[ -f $run/metrics.csv ]] || continue
+  state=$(sed -n 's/.*"state": *"\([a-z]*\)".*/\1/p' "$run/status.json" 2>/dev/null | head -n 1)
+  if [[ $state != finished && $state != failed ]]; then
+    echo "skipped ${run#"$src"/} (${state:-no status.json}: not finished)"
+    continue
+  fi
   rel=${run#"$src"}
   rel=${rel#/}
   out=$dest/$rel

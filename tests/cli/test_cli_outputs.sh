@@ -87,8 +87,14 @@ expect 0 "" -- "$FINERL" report --runs "$T/run" --out "$T/rep" --no-plots
 ARCHIVE="$(dirname "$0")/../../scripts/archive-runs.sh"
 mkdir -p "$T/grid" && cp -r "$T/run" "$T/grid/Pendulum-d1-random-s3"
 echo "copied from another plan" > "$T/grid/Pendulum-d1-random-s3/notes.txt"
+# A stopped run is not archived (it resumes only from its checkpoint).
+cp -r "$T/run" "$T/grid/Pendulum-d1-random-s4"
+sed -i 's/"finished"/"interrupted"/' "$T/grid/Pendulum-d1-random-s4/status.json"
 out=$(bash "$ARCHIVE" "$T/grid" "$T/arch" 2>&1)
-[[ "$out" == "archived 1 runs from $T/grid into $T/arch" ]] || { echo "FAIL: archive-runs.sh: $out"; fail=1; }
+want="skipped Pendulum-d1-random-s4 (interrupted: not finished)"$'\n'"archived 1 runs from $T/grid into $T/arch"
+[[ "$out" == "$want" ]] || { echo "FAIL: archive-runs.sh: $out"; fail=1; }
+[ -e "$T/arch/Pendulum-d1-random-s4" ] && { echo "FAIL: a stopped run was archived"; fail=1; }
+rm -r "$T/grid/Pendulum-d1-random-s4"
 a="$T/arch/Pendulum-d1-random-s3"
 for f in config.yaml metrics.csv status.json notes.txt; do
   cmp -s "$T/grid/Pendulum-d1-random-s3/$f" "$a/$f" || { echo "FAIL: archive lacks or changed $f"; fail=1; }
