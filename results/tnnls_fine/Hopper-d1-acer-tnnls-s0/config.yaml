@@ -1,0 +1,48 @@
+acer:
+  activation: tanh
+  actor_hidden: [256, 256]
+  actor_lr: 1.0e-5
+  adam_eps: 1e-07
+  b: 2
+  batch_size: 256
+  beta: 0.001
+  critic_hidden: [256, 256]
+  critic_lr: 1.0e-5
+  gamma: 0.99
+  init: normc
+  lambda: 0.9
+  learning_starts: 1000
+  max_len: 0
+  memory_size: 1000000
+  normalize_obs: false
+  obs_clip: 10
+  reward_scale: 1.0
+  std: 0.3
+  update_every: 1
+env:
+  ctrl_cost_on_raw_action: false
+  goal_view: flat
+  max_episode_steps: -1
+  rescale_actions: true
+  reset_keeps_control: true
+  time_divisor: 1
+  velocity_scale: 1.0
+run:
+  algo: acer
+  env: Hopper
+  out: runs/acer_family_mujoco_presets/Hopper-d1-acer-paper-s0
+  preset: acer/mujoco
+  seed: 0
+  threads: 1
+train:
+  checkpoint_every: 20000
+  eval_episodes: 5
+  eval_every: 10000
+  eval_every_episodes: 0
+  evaluate: true
+  hf_cutoff_hz: 15.625
+  log_every_s: 30
+  loss_warning: 1e+08
+  progress: auto
+  steps: 100000
+
