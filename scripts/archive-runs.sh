@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Copies the evidence of finished or stopped runs (config.yaml, metrics.csv, status.json, notes.txt) from a
+# Copies the evidence of finished (or failed) runs (config.yaml, metrics.csv, status.json, notes.txt) from a
 # grid's output folder into an archive folder, without checkpoints, logs or videos: a few kB per run, small
 # enough to commit, and enough for `finerl report --runs ARCHIVE` to rebuild every table and figure
 # (docs/reproduce.md, "Archived evidence").
